@@ -1,0 +1,159 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "velocityProfile.H"
+#include "lbmFluid.H"
+#include "OFstream.H"
+#include "inputChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(velocityProfile, 0);
+    addToRunTimeSelectionTable(functionObject, velocityProfile, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::lbmFluid& Foam::functionObjects::velocityProfile::fluid() const
+{
+    if (!time_.foundObject<lbmFluid>(moduleName_))
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << " needs the fluid module '"
+            << moduleName_ << "', which the case does not run." << nl
+            << "    Fluid modules registered: "
+            << time_.sortedNames<lbmFluid>() << exit(FatalError);
+    }
+    return time_.lookupObject<lbmFluid>(moduleName_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::velocityProfile::velocityProfile
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    writeFile(runTime, name, name, false),
+    moduleName_("fluid"),
+    dir_(2)
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::velocityProfile::read(const dictionary& dict)
+{
+    timeFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    moduleName_ = dict.getOrDefault<word>("module", "fluid");
+    dir_ = direction
+    (
+        wordList({"x", "y", "z"}).find
+        (
+            inputChecks::getChoice(dict, "direction", {"x", "y", "z"}, "z")
+        )
+    );
+    fluid();
+    return true;
+}
+
+
+void Foam::functionObjects::velocityProfile::profile
+(
+    scalarField& h,
+    vectorField& U,
+    scalarField& rho
+) const
+{
+    const lbmFluid& f = fluid();
+    const labelVector& n = f.domain().n();
+
+    scalarField rhoCells;
+    vectorField UCells;
+    f.fields(rhoCells, UCells);
+
+    const label nh = n[dir_];
+    h.setSize(nh);
+    U.setSize(nh, Zero);
+    rho.setSize(nh, 0);
+
+    label c = 0;
+    for (label z = 0; z < n.z(); ++z)
+    {
+        for (label y = 0; y < n.y(); ++y)
+        {
+            for (label x = 0; x < n.x(); ++x)
+            {
+                const label k = (dir_ == 0 ? x : dir_ == 1 ? y : z);
+                U[k] += UCells[c];
+                rho[k] += rhoCells[c];
+                ++c;
+            }
+        }
+    }
+
+    const scalar perPlane = f.domain().nCells()/nh;
+    forAll(h, k)
+    {
+        h[k] = (k + 0.5)*f.units().dx();
+        U[k] /= perPlane;
+        rho[k] /= perPlane;
+    }
+}
+
+
+bool Foam::functionObjects::velocityProfile::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::velocityProfile::write()
+{
+    scalarField h, rho;
+    vectorField U;
+    profile(h, U, rho);
+
+    const fileName dir(baseFileDir()/name()/time_.timeName());
+    mkDir(dir);
+    OFstream os(dir/(name() + ".dat"));
+    os.precision(writePrecision_);
+
+    const word axis(wordList({"x", "y", "z"})[dir_]);
+    os  << "# Plane-averaged fluid velocity, module " << moduleName_
+        << ", time " << time_.timeName() << nl
+        << "# " << axis << " (m)\tUx (m/s)\tUy (m/s)\tUz (m/s)\trho (kg/m^3)"
+        << nl;
+    forAll(h, k)
+    {
+        os  << h[k] << tab << U[k].x() << tab << U[k].y() << tab
+            << U[k].z() << tab << rho[k] << nl;
+    }
+
+    if (log)
+    {
+        Info<< type() << " " << name() << " wrote " << os.name() << nl
+            << endl;
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

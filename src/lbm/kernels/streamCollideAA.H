@@ -1,0 +1,262 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Fused stream-collide kernel with in-place AA-pattern streaming on
+    structure-of-arrays populations (one array per direction, ghost-padded).
+
+    Even steps are local: read f_i(x) from slot i, collide, write f*_i to
+    slot opp(i) of the same cell. Odd steps read f_i from slot opp(i) of
+    x - c_i and write f*_i to slot i of x + c_i. With p_k = A_k + off(c_k)
+    both reads and writes of an odd step go through the same 15 (19)
+    pointers, so each cache line is read and written by the same thread:
+    no second lattice, no write-allocate traffic. Boundaries are handled
+    outside the kernel on the ghost layer (see LbmSolver::fillGhosts and
+    fixGhosts), which keeps this loop free of branches.
+
+    Populations are stored shifted by their weights (f_i - w_i rho0,
+    rho0 = 1), which keeps single precision accurate at small Mach number.
+
+    The collision is two-relaxation-time with Guo forcing:
+        f*_i = f_i - w+ (f_i^s - e_i^s) - w- (f_i^a - e_i^a)
+               + (1 - w+/2) S_i^s + (1 - w-/2) S_i^a
+    worked on the sums S_k = f_{2k-1} + f_{2k} and differences D_k of
+    opposite pairs; BGK is the case w- = w+.
+
+    The kernel also returns mass, min/max density and max |u|^2 of the
+    step for the watchdog (a NaN shows up in the mass).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef streamCollideAA_H
+#define streamCollideAA_H
+
+#include "latticeDescriptor.H"
+#include <cstddef>
+
+namespace Foam
+{
+namespace lbm
+{
+
+//- Padded grid geometry shared by kernels and boundary passes
+struct latticeGrid
+{
+    //- Interior cells
+    int nx, ny, nz;
+
+    //- Padded row length, rows per plane (ny + 2), planes (nz + 2)
+    std::ptrdiff_t sx, sy, sz;
+
+    //- Offset of x = 0 in a row (keeps rows aligned)
+    std::ptrdiff_t xo;
+
+    //- Values per direction block (padded cells, rounded up)
+    std::ptrdiff_t blockSize;
+
+    //- Index of (x, y, z); ghosts at -1 and n
+    std::ptrdiff_t index(const int x, const int y, const int z) const
+    {
+        return xo + x + sx*((y + 1) + sy*std::ptrdiff_t(z + 1));
+    }
+
+    //- Index shift of a lattice velocity
+    std::ptrdiff_t shift(const int cx, const int cy, const int cz) const
+    {
+        return cx + sx*(cy + sy*std::ptrdiff_t(cz));
+    }
+
+    //- Interior cell count
+    double nCells() const
+    {
+        return double(nx)*ny*nz;
+    }
+};
+
+
+//- Relaxation rates of the two-relaxation-time collision
+template<class Real>
+struct relaxationRates
+{
+    Real omegaPlus;
+    Real omegaMinus;
+};
+
+
+//- Watched quantities of one step
+struct kernelStats
+{
+    double mass = 0;
+    double rhoMin = 0;
+    double rhoMax = 0;
+    double u2Max = 0;
+};
+
+
+//- One stream-collide step of all interior cells.
+//  Odd selects the odd (streaming) half of the AA pattern; Forced adds
+//  the Guo force density F (lattice units).
+template<class L, class Real, bool Odd, bool Forced>
+void streamCollideAA
+(
+    Real* __restrict__ A,
+    const latticeGrid& g,
+    const relaxationRates<Real> rates,
+    const Real F[3],
+    kernelStats& stats
+)
+{
+    constexpr int Q = L::Q;
+    constexpr int nP = L::nPairs;
+
+    std::ptrdiff_t shifts[Q];
+    for (int i = 0; i < Q; ++i)
+    {
+        shifts[i] = Odd ? g.shift(L::c[i][0], L::c[i][1], L::c[i][2]) : 0;
+    }
+
+    const Real omP = rates.omegaPlus;
+    const Real omM = rates.omegaMinus;
+    const Real cP = Real(0.5)*(Real(1) - omP);
+    const Real cM = Real(0.5)*(Real(1) - omM);
+    const Real sP = Real(1) - Real(0.5)*omP;
+    const Real sM = Real(1) - Real(0.5)*omM;
+    const Real Fx = Forced ? F[0] : Real(0);
+    const Real Fy = Forced ? F[1] : Real(0);
+    const Real Fz = Forced ? F[2] : Real(0);
+
+    double mass = 0;
+    Real rhoMin = Real(1e30);
+    Real rhoMax = Real(-1e30);
+    Real u2Max = 0;
+
+    #pragma omp parallel for collapse(2) schedule(static) \
+        reduction(+:mass) reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
+    for (int z = 0; z < g.nz; ++z)
+    {
+        for (int y = 0; y < g.ny; ++y)
+        {
+            const std::ptrdiff_t row = g.index(0, y, z);
+
+            Real* __restrict__ p[Q];
+            for (int i = 0; i < Q; ++i)
+            {
+                p[i] = A + i*g.blockSize + row + shifts[i];
+            }
+
+            Real rowMass = 0;
+
+            #pragma omp simd reduction(+:rowMass) \
+                reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
+            for (int x = 0; x < g.nx; ++x)
+            {
+                // Pair sums and differences of the incoming populations
+                // (f_i read from slot opp(i) of x - c_i in odd steps)
+                Real S[nP + 1], D[nP + 1];
+                const Real f0 = p[0][x];
+
+                #pragma GCC unroll 16
+                for (int k = 1; k <= nP; ++k)
+                {
+                    const Real a = Odd ? p[2*k][x] : p[2*k - 1][x];
+                    const Real b = Odd ? p[2*k - 1][x] : p[2*k][x];
+                    S[k] = a + b;
+                    D[k] = a - b;
+                }
+
+                Real rho = Real(1) + f0;
+                Real jx = 0, jy = 0, jz = 0;
+
+                #pragma GCC unroll 16
+                for (int k = 1; k <= nP; ++k)
+                {
+                    rho += S[k];
+                    jx += cTimes(L::c[2*k - 1][0], D[k]);
+                    jy += cTimes(L::c[2*k - 1][1], D[k]);
+                    jz += cTimes(L::c[2*k - 1][2], D[k]);
+                }
+
+                const Real invRho = Real(1)/rho;
+                const Real ux = (Forced ? jx + Real(0.5)*Fx : jx)*invRho;
+                const Real uy = (Forced ? jy + Real(0.5)*Fy : jy)*invRho;
+                const Real uz = (Forced ? jz + Real(0.5)*Fz : jz)*invRho;
+                const Real u2 = ux*ux + uy*uy + uz*uz;
+
+                // rho (1 - 3/2 u^2) - 1: the shifted isotropic part
+                const Real e0 = rho*(Real(1) - Real(1.5)*u2) - Real(1);
+                const Real uF = Forced ? Real(3)*(ux*Fx + uy*Fy + uz*Fz) : 0;
+
+                p[0][x] =
+                    Real(2)*cP*f0 + omP*Real(L::w[0])*e0
+                  - (Forced ? sP*Real(L::w[0])*uF : Real(0));
+
+                #pragma GCC unroll 16
+                for (int k = 1; k <= nP; ++k)
+                {
+                    const int i = 2*k - 1;
+                    const Real w = Real(L::w[i]);
+                    const Real cu =
+                        Real(3)
+                       *(
+                            cTimes(L::c[i][0], ux)
+                          + cTimes(L::c[i][1], uy)
+                          + cTimes(L::c[i][2], uz)
+                        );
+
+                    const Real wr = w*rho;
+                    const Real es = w*e0 + Real(0.5)*wr*cu*cu;
+                    const Real ea = wr*cu;
+
+                    Real hs = cP*S[k] + omP*es;
+                    Real hd = cM*D[k] + omM*ea;
+
+                    if (Forced)
+                    {
+                        const Real cF =
+                            Real(3)
+                           *(
+                                cTimes(L::c[i][0], Fx)
+                              + cTimes(L::c[i][1], Fy)
+                              + cTimes(L::c[i][2], Fz)
+                            );
+                        hs += sP*w*(cu*cF - uF);
+                        hd += sM*w*cF;
+                    }
+
+                    // f*_i = hs + hd, f*_opp(i) = hs - hd
+                    if (Odd)
+                    {
+                        p[i][x] = hs + hd;
+                        p[i + 1][x] = hs - hd;
+                    }
+                    else
+                    {
+                        p[i + 1][x] = hs + hd;
+                        p[i][x] = hs - hd;
+                    }
+                }
+
+                rowMass += rho;
+                rhoMin = rho < rhoMin ? rho : rhoMin;
+                rhoMax = rho > rhoMax ? rho : rhoMax;
+                u2Max = u2 > u2Max ? u2 : u2Max;
+            }
+
+            mass += double(rowMass);
+        }
+    }
+
+    stats.mass = mass;
+    stats.rhoMin = double(rhoMin);
+    stats.rhoMax = double(rhoMax);
+    stats.u2Max = double(u2Max);
+}
+
+
+} // End namespace lbm
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,436 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "lbmFluid.H"
+#include "stabilityGuard.H"
+#include "inputChecks.H"
+#include "addToRunTimeSelectionTable.H"
+#include "OFstream.H"
+#include "IFstream.H"
+#include "IOmanip.H"
+#include <chrono>
+#include <cmath>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(lbmFluid, 0);
+    addToRunTimeSelectionTable(solverModule, lbmFluid, dictionary);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::fileName Foam::lbmFluid::statePath() const
+{
+    return runTime_.timePath()/name()/"state";
+}
+
+
+Foam::scalar Foam::lbmFluid::referenceSpeed() const
+{
+    scalar U = domain_->maxWallSpeed();
+
+    // Poiseuille centre-line speed a h^2/(8 nu) between the closest walls
+    const label gap = domain_->minWallGap();
+    if (gap > 0 && mag(acceleration_) > 0)
+    {
+        const scalar h = gap*units_->dx();
+        U = max(U, mag(acceleration_)*h*h/(8*units_->nu()));
+    }
+    return U;
+}
+
+
+void Foam::lbmFluid::printSetup() const
+{
+    const lbm::latticeUnits& u = *units_;
+
+    Info<< "Fluid (lattice Boltzmann) from " << dict_.objectPath() << nl
+        << "    lattice " << solver_->lattice()
+        << ", precision " << solver_->precision() << nl;
+    collision_->print(Info, u.tau());
+    domain_->print(Info, u.dx());
+    u.print(Info);
+
+    const scalar Uref = referenceSpeed();
+    if (Uref > 0)
+    {
+        const label gap = domain_->minWallGap();
+        const scalar Lref = (gap > 0 ? gap : domain_->n().z())*u.dx();
+        Info<< "    U_ref = " << Uref << " m/s (fastest wall or body-force"
+            << " Poiseuille estimate): lattice u = "
+            << u.toLatticeVelocity(Uref) << ", Ma = " << u.Ma(Uref)
+            << ", Re = U_ref L/nu = " << Uref*Lref/u.nu()
+            << " (L = " << Lref << " m)" << nl;
+    }
+    if (mag(acceleration_) > 0)
+    {
+        Info<< "    body force " << acceleration_ << " m/s^2 = "
+            << solver_->force() << " (lattice)" << nl;
+    }
+    Info<< "    populations: "
+        << scalar(solver_->Q())*domain_->nCells()*solver_->bytesPerCell()
+           /(2*solver_->Q())/1048576.0
+        << " MiB per cell field, "
+        << solver_->bytesPerCell()/2*domain_->nCells()/1048576.0
+        << " MiB in all" << nl;
+}
+
+
+bool Foam::lbmFluid::stateIsGood(labelVector& badCell) const
+{
+    badCell = solver_->findBadCell
+    (
+        1 - maxDensityDeviation_,
+        1 + maxDensityDeviation_
+    );
+    return badCell.x() < 0;
+}
+
+
+void Foam::lbmFluid::watchdogFail(const word& reason)
+{
+    const label failStep = solver_->nSteps();
+    const scalar failTime = runTime_.value();
+
+    labelVector cell;
+    stateIsGood(cell);
+
+    OStringStream where;
+    if (cell.x() >= 0)
+    {
+        where
+            << " at cell " << cell << " (centre "
+            << units_->dx()*(vector(cell) + vector::one*0.5) << " m)";
+    }
+
+    fileName written;
+    if (solver_->snapshotSteps() >= 0)
+    {
+        solver_->restoreSnapshot();
+        runTime_.setTime(snapshotTime_, snapshotIndex_);
+        writeState();
+        written = runTime_.timePath();
+    }
+
+    FatalErrorInFunction
+        << "Watchdog: " << reason.c_str() << where.str().c_str()
+        << " at step " << failStep << " (t = " << failTime << " s)." << nl
+        << "    Density allowed: |rho/rho0 - 1| <= " << maxDensityDeviation_
+        << " (watchdog/maxDensityDeviation)" << nl;
+
+    if (written.size())
+    {
+        FatalError
+            << "    The last state that passed the check (t = "
+            << snapshotTime_ << " s) is written to " << written << nl;
+    }
+    else
+    {
+        FatalError
+            << "    No state passed a check yet (watchdog/snapshotInterval)"
+            << nl;
+    }
+
+    FatalError
+        << "    Lower the Mach number (smaller deltaT or Ma), raise tau,"
+        << " or use TRT with magic 0.25 (most stable)" << nl
+        << exit(FatalError);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::lbmFluid::lbmFluid
+(
+    const word& name,
+    Time& runTime,
+    const dictionary& moduleDict
+)
+:
+    solverModule(name, runTime, moduleDict),
+    dict_
+    (
+        IOobject
+        (
+            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    acceleration_(dict_.getOrDefault<vector>("acceleration", Zero)),
+    maxDensityDeviation_(0.2),
+    snapshotInterval_(1000),
+    snapshotTime_(runTime.value()),
+    snapshotIndex_(runTime.timeIndex()),
+    writeVTK_(dict_.getOrDefault<bool>("writeVTK", true)),
+    kernelSeconds_(0),
+    reportSteps_(0)
+{
+    const scalar dx = inputChecks::getPositive
+    (
+        dict_, "dx", "The lattice cell size (m)"
+    );
+
+    domain_.reset(new lbm::latticeDomain(dict_, dx));
+    units_.reset(new lbm::latticeUnits(dict_, domain_->maxWallSpeed()));
+
+    lbm::stabilityGuard::check(*units_, referenceSpeed(), dict_);
+
+    collision_ = lbm::collisionModel::New(dict_);
+
+    const dictionary& watch = dict_.subOrEmptyDict("watchdog");
+    maxDensityDeviation_ = inputChecks::getScalarOrDefault
+    (
+        watch, "maxDensityDeviation", 0.2, 0, 1, true
+    );
+    snapshotInterval_ = inputChecks::getLabelOrDefault
+    (
+        watch, "snapshotInterval", 1000, 0, labelMax
+    );
+
+    List<vector> wallU(domain_->walls().size());
+    forAll(wallU, wi)
+    {
+        wallU[wi] = units_->toLatticeVelocity(domain_->walls()[wi].U);
+    }
+
+    solver_ = lbm::lbmSolver::New
+    (
+        inputChecks::getChoice
+        (
+            dict_, "lattice", lbm::lbmSolver::lattices(), "D3Q15"
+        ),
+        inputChecks::getChoice
+        (
+            dict_, "precision", lbm::lbmSolver::precisions(), "double"
+        ),
+        *domain_,
+        wallU,
+        collision_->rates(units_->tau()),
+        units_->toLatticeAcceleration(acceleration_),
+        dict_
+    );
+
+    printSetup();
+
+    if (!readState())
+    {
+        const vector U0(dict_.getOrDefault<vector>("initialU", Zero));
+        solver_->initialise(1, units_->toLatticeVelocity(U0));
+        Info<< "    initial state: rest density, U = " << U0 << " m/s"
+            << nl;
+    }
+    else
+    {
+        Info<< "    initial state: read " << statePath() << " (step "
+            << solver_->nSteps() << ")" << nl;
+    }
+
+    labelVector bad;
+    if (!stateIsGood(bad))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The initial state has a non-positive, non-finite or"
+            << " out-of-range density at cell " << bad
+            << " (allowed |rho/rho0 - 1| <= " << maxDensityDeviation_
+            << ")" << exit(FatalIOError);
+    }
+
+    if (writeVTK_)
+    {
+        vtk_.reset
+        (
+            new lbm::latticeVtkWriter
+            (
+                runTime.path()/"VTK", name, runTime.value()
+            )
+        );
+    }
+
+    if (snapshotInterval_ > 0)
+    {
+        solver_->snapshot();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::lbmFluid::wallForce(const label wallI) const
+{
+    return units_->toSIForce(solver_->wallForces()[wallI]);
+}
+
+
+Foam::scalar Foam::lbmFluid::wallArea(const label wallI) const
+{
+    const label dir = domain_->walls()[wallI].face/2;
+    const labelVector& n = domain_->n();
+    return scalar(n[(dir + 1) % 3])*n[(dir + 2) % 3]*sqr(units_->dx());
+}
+
+
+void Foam::lbmFluid::fields(scalarField& rho, vectorField& U) const
+{
+    solver_->moments(rho, U);
+    rho *= units_->rho();
+    U *= units_->dx()/units_->dt();
+}
+
+
+Foam::scalar Foam::lbmFluid::deltaT() const
+{
+    return units_->dt();
+}
+
+
+void Foam::lbmFluid::evolve()
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    solver_->step();
+    kernelSeconds_ += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+    ++reportSteps_;
+
+    const lbm::kernelStats& s = solver_->stats();
+
+    if (!std::isfinite(s.mass))
+    {
+        watchdogFail("non-finite populations (NaN or Inf)");
+    }
+    if
+    (
+        s.rhoMin < 1 - maxDensityDeviation_
+     || s.rhoMax > 1 + maxDensityDeviation_
+    )
+    {
+        OStringStream os;
+        os  << "density excursion, rho/rho0 in [" << s.rhoMin << ", "
+            << s.rhoMax << "]";
+        watchdogFail(os.str());
+    }
+
+    if (snapshotInterval_ > 0 && solver_->nSteps() % snapshotInterval_ == 0)
+    {
+        labelVector bad;
+        if (!stateIsGood(bad))
+        {
+            watchdogFail("bad density in the state to snapshot");
+        }
+        solver_->snapshot();
+        snapshotTime_ = runTime_.value();
+        snapshotIndex_ = runTime_.timeIndex();
+    }
+}
+
+
+void Foam::lbmFluid::report(Ostream& os) const
+{
+    const lbm::kernelStats& s = solver_->stats();
+    const scalar mlups =
+        kernelSeconds_ > 0
+      ? reportSteps_*domain_->nCells()/kernelSeconds_/1e6
+      : 0;
+
+    os  << "MLUPS " << setprecision(4) << mlups
+        << ", rho/rho0 [" << setprecision(8) << s.rhoMin << ", "
+        << s.rhoMax << "]"
+        << ", Ma max " << setprecision(3)
+        << std::sqrt(s.u2Max/lbm::latticeUnits::cs2)
+        << ", mass drift " << s.mass/domain_->nCells() - 1
+        << setprecision(6);
+
+    forAll(domain_->walls(), wi)
+    {
+        os  << nl << "        wall " << domain_->walls()[wi].name
+            << " stress " << wallForce(wi)/wallArea(wi) << " Pa";
+    }
+
+    kernelSeconds_ = 0;
+    reportSteps_ = 0;
+}
+
+
+bool Foam::lbmFluid::readState()
+{
+    const fileName path(statePath());
+    if (!isFile(path))
+    {
+        return false;
+    }
+
+    IFstream is(path, IOstream::BINARY);
+    if (!is.good())
+    {
+        FatalIOErrorInFunction(is)
+            << "Cannot open " << path << exit(FatalIOError);
+    }
+
+    IOobject io("state", runTime_.timeName(), name(), runTime_);
+    if (!io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << "No FoamFile header in " << path << exit(FatalIOError);
+    }
+
+    solver_->read(is);
+    return true;
+}
+
+
+bool Foam::lbmFluid::writeState() const
+{
+    const fileName path(statePath());
+    mkDir(path.path());
+
+    // Write to a temporary file and rename: an interrupted write never
+    // replaces a good state
+    const fileName tmp(path + ".tmp");
+    {
+        OFstream os(tmp, IOstream::BINARY);
+        IOobject io("state", runTime_.timeName(), name(), runTime_);
+        io.writeHeader(os, "lbmState");
+        solver_->write(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << tmp << exit(FatalError);
+        }
+    }
+    Foam::mv(tmp, path);
+
+    if (vtk_)
+    {
+        scalarField rho;
+        vectorField U;
+        fields(rho, U);
+
+        const labelVector& n = domain_->n();
+        const int cells[3] = {int(n.x()), int(n.y()), int(n.z())};
+        vtk_->write
+        (
+            runTime_.timeName(),
+            runTime_.value(),
+            cells,
+            units_->dx(),
+            {
+                {"rho", 1, rho.cdata()},
+                {"U", 3, reinterpret_cast<const double*>(U.cdata())}
+            }
+        );
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,225 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::lbmFluid
+
+Description
+    The lattice-Boltzmann fluid module (type \c fluid, library libLBM): a
+    box lattice with its own grid (no finite-volume mesh), periodic faces
+    and moving or fixed walls, an optional uniform body force, advanced by
+    a fused in-place stream-collide kernel in the selected lattice,
+    collision operator and precision.
+
+    Input is in SI units (constant/fluidProperties); lattice units are
+    derived from the cell size and one of tau, Ma or deltaT, and printed.
+    Set-ups outside the stability envelope (stabilityGuard) stop before
+    the first step. During the run a watchdog stops on a NaN or a density
+    excursion, writes the last state that passed its check (a snapshot
+    taken every snapshotInterval steps) and names the cell and step.
+
+    Output at write times: the restart state (time/fluid/state, binary,
+    exact: a split run ends bitwise identical to an unsplit one) and,
+    optionally, density and velocity as VTK image data in VTK/ with a
+    ParaView series file.
+
+Usage
+    constant/fluidProperties:
+    \verbatim
+    lattice     D3Q15;          // D3Q15 | D3Q19
+    collision   TRT;            // BGK | TRT, or { type TRT; magic 0.1875; }
+    precision   double;         // double | single
+
+    dx          2e-5;           // cell size (m)
+    rho         1165;           // density (kg/m^3)
+    mu          0.0206;         // dynamic viscosity (Pa s), or nu (m^2/s)
+    tau         0.8;            // or Ma 0.05; or deltaT 1e-6; (s)
+
+    L           (6.4e-4 6.4e-4 1.28e-3);    // box (m)
+    periodic    (x y);
+    walls
+    {
+        bottom  { face zMin; }
+        top     { face zMax; U (0.05 0 0); }
+    }
+
+    acceleration    (0 0 0);    // body force per unit mass (m/s^2)
+    initialU        (0 0 0);    // initial velocity (m/s)
+
+    watchdog
+    {
+        maxDensityDeviation 0.2;    // |rho/rho0 - 1| allowed
+        snapshotInterval    1000;   // steps; 0 keeps no snapshot
+    }
+
+    writeVTK    yes;
+    \endverbatim
+
+    \table
+        Property   | Description                         | Required | Default
+        lattice    | velocity set                        | no  | D3Q15
+        collision  | collision operator                  | no  | TRT
+        precision  | kernel precision                    | no  | double
+        dx         | cell size (m)                       | yes |
+        rho        | density (kg/m^3)                    | yes |
+        nu or mu   | kinematic (m^2/s) or dynamic (Pa s) viscosity | yes |
+        tau, Ma or deltaT | fixes the time step          | yes |
+        L          | box size (m), whole cells           | yes |
+        periodic   | periodic directions                 | no  | ()
+        walls      | named walls on the other faces      | no  | {}
+        acceleration | uniform body force (m/s^2)        | no  | (0 0 0)
+        initialU   | uniform initial velocity (m/s)      | no  | (0 0 0)
+        watchdog   | runtime checks                      | no  |
+        writeVTK   | VTK image data at write times       | no  | yes
+    \endtable
+
+SourceFiles
+    lbmFluid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lbmFluid_H
+#define lbmFluid_H
+
+#include "solverModule.H"
+#include "IOdictionary.H"
+#include "latticeUnits.H"
+#include "latticeDomain.H"
+#include "collisionModel.H"
+#include "lbmSolver.H"
+#include "latticeVtkWriter.H"
+#include "clockValue.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class lbmFluid Declaration
+\*---------------------------------------------------------------------------*/
+
+class lbmFluid
+:
+    public solverModule
+{
+    // Private Data
+
+        //- constant/fluidProperties
+        IOdictionary dict_;
+
+        //- Unit system
+        autoPtr<lbm::latticeUnits> units_;
+
+        //- The box
+        autoPtr<lbm::latticeDomain> domain_;
+
+        //- Collision operator
+        autoPtr<lbm::collisionModel> collision_;
+
+        //- Body force per unit mass (m/s^2)
+        vector acceleration_;
+
+        //- The solver (lattice and precision)
+        autoPtr<lbm::lbmSolver> solver_;
+
+
+        // Watchdog
+
+            scalar maxDensityDeviation_;
+            label snapshotInterval_;
+
+            //- Time value and index of the snapshot
+            scalar snapshotTime_;
+            label snapshotIndex_;
+
+
+        // Output
+
+            bool writeVTK_;
+            mutable autoPtr<lbm::latticeVtkWriter> vtk_;
+
+
+        // Timing since the last report
+
+            mutable scalar kernelSeconds_;
+            mutable label reportSteps_;
+
+
+    // Private Member Functions
+
+        //- Path of the state file of the current time
+        fileName statePath() const;
+
+        //- Fastest speed the set-up can reach (walls, body force), m/s
+        scalar referenceSpeed() const;
+
+        //- Print the set-up in SI and lattice units
+        void printSetup() const;
+
+        //- Stop: write the snapshot and explain
+        void watchdogFail(const word& reason);
+
+        //- Check the current state cell by cell (snapshots, start)
+        bool stateIsGood(labelVector& badCell) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fluid");
+
+
+    // Constructors
+
+        lbmFluid
+        (
+            const word& name,
+            Time& runTime,
+            const dictionary& moduleDict
+        );
+
+
+    //- Destructor
+    virtual ~lbmFluid() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            const lbm::latticeUnits& units() const { return *units_; }
+            const lbm::latticeDomain& domain() const { return *domain_; }
+            const lbm::lbmSolver& solver() const { return *solver_; }
+            lbm::lbmSolver& solver() { return *solver_; }
+
+            //- Force on a wall in the last step (N): momentum exchange,
+            //  pressure relative to the reference density
+            vector wallForce(const label wallI) const;
+
+            //- Area of the face of a wall (m^2)
+            scalar wallArea(const label wallI) const;
+
+            //- Density (kg/m^3) and velocity (m/s) of every cell
+            void fields(scalarField& rho, vectorField& U) const;
+
+
+        // solverModule
+
+            virtual scalar deltaT() const;
+            virtual bool fixedDeltaT() const { return true; }
+            virtual void evolve();
+            virtual void report(Ostream& os) const;
+            virtual bool readState();
+            virtual bool writeState() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

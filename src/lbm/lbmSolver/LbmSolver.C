@@ -1,0 +1,525 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "LbmSolver.H"
+#include "error.H"
+#include <cmath>
+#include <type_traits>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::setGrid()
+{
+    const labelVector& n = domain_.n();
+
+    // Align the start of every row to 64 bytes
+    constexpr std::ptrdiff_t align = 64/sizeof(Real);
+
+    grid_.nx = n.x();
+    grid_.ny = n.y();
+    grid_.nz = n.z();
+    grid_.xo = align;
+    grid_.sx = ((align + n.x() + 1 + align - 1)/align)*align;
+    grid_.sy = n.y() + 2;
+    grid_.sz = n.z() + 2;
+    grid_.blockSize =
+        ((grid_.sx*grid_.sy*grid_.sz + align - 1)/align)*align;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::setLinks()
+{
+    const labelVector& n = domain_.n();
+    const FixedList<bool, 3>& periodic = domain_.periodic();
+    const std::ptrdiff_t bs = grid_.blockSize;
+
+    periodicGhost_.clear();
+    periodicImage_.clear();
+    wallLinks_.setSize(domain_.walls().size());
+    for (auto& links : wallLinks_)
+    {
+        links.clear();
+    }
+
+    auto inside = [&](const int c[3])
+    {
+        return
+            c[0] >= 0 && c[0] < n.x()
+         && c[1] >= 0 && c[1] < n.y()
+         && c[2] >= 0 && c[2] < n.z();
+    };
+
+    for (int z = -1; z <= n.z(); ++z)
+    {
+        for (int y = -1; y <= n.y(); ++y)
+        {
+            for (int x = -1; x <= n.x(); ++x)
+            {
+                const int g[3] = {x, y, z};
+                if (inside(g))
+                {
+                    continue;
+                }
+
+                for (int i = 1; i < L::Q; ++i)
+                {
+                    const int xi[3] =
+                    {
+                        x + L::c[i][0], y + L::c[i][1], z + L::c[i][2]
+                    };
+                    if (!inside(xi))
+                    {
+                        continue;
+                    }
+
+                    // Periodic image of the ghost
+                    int img[3] = {x, y, z};
+                    label face = -1;
+                    for (int d = 0; d < 3; ++d)
+                    {
+                        if (img[d] < 0 || img[d] >= n[d])
+                        {
+                            if (periodic[d])
+                            {
+                                img[d] = (img[d] + n[d]) % n[d];
+                            }
+                            else if (face < 0)
+                            {
+                                face = 2*d + (img[d] < 0 ? 0 : 1);
+                            }
+                        }
+                    }
+
+                    const int io = opposite(i);
+                    const std::ptrdiff_t gIdx = grid_.index(x, y, z);
+
+                    if (face < 0)
+                    {
+                        periodicGhost_.push_back(io*bs + gIdx);
+                        periodicImage_.push_back
+                        (
+                            io*bs + grid_.index(img[0], img[1], img[2])
+                        );
+                    }
+                    else
+                    {
+                        const label wi = domain_.faceWall(face);
+                        const vector& uw = wallU_[wi];
+                        const scalar cu =
+                            L::c[i][0]*uw.x()
+                          + L::c[i][1]*uw.y()
+                          + L::c[i][2]*uw.z();
+
+                        wallLinks_[wi].push_back
+                        (
+                            wallLink
+                            {
+                                i*bs + grid_.index(xi[0], xi[1], xi[2]),
+                                io*bs + gIdx,
+                                Real(6*L::w[i]*cu),
+                                i
+                            }
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+template<class L, class Real>
+template<bool Fill>
+void Foam::lbm::LbmSolver<L, Real>::boundaries()
+{
+    Real* __restrict__ f = f_.data();
+
+    const std::ptrdiff_t nPeriodic = periodicGhost_.size();
+    const std::ptrdiff_t* ghost = periodicGhost_.data();
+    const std::ptrdiff_t* image = periodicImage_.data();
+
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < nPeriodic; ++k)
+    {
+        if (Fill)
+        {
+            f[ghost[k]] = f[image[k]];
+        }
+        else
+        {
+            f[image[k]] = f[ghost[k]];
+        }
+    }
+
+    forAll(wallLinks_, wi)
+    {
+        const std::vector<wallLink>& links = wallLinks_[wi];
+        const std::ptrdiff_t nLinks = links.size();
+        const wallLink* lk = links.data();
+
+        double Fx = 0, Fy = 0, Fz = 0;
+
+        #pragma omp parallel for schedule(static) reduction(+:Fx,Fy,Fz)
+        for (std::ptrdiff_t k = 0; k < nLinks; ++k)
+        {
+            // Post-collision population leaving x towards the wall
+            const Real v = Fill ? f[lk[k].in] : f[lk[k].ghost];
+            const Real back = v + lk[k].term;
+
+            if (Fill)
+            {
+                f[lk[k].ghost] = back;
+            }
+            else
+            {
+                f[lk[k].in] = back;
+            }
+
+            // Momentum given to the wall, c_opp(i) (2 f* + t); the
+            // reference population 2 w_i rho0 is left out (gauge pressure)
+            const double m = 2*double(v) + double(lk[k].term);
+            const int i = lk[k].dir;
+            Fx -= L::c[i][0]*m;
+            Fy -= L::c[i][1]*m;
+            Fz -= L::c[i][2]*m;
+        }
+
+        wallForces_[wi] = vector(Fx, Fy, Fz);
+    }
+}
+
+
+template<class L, class Real>
+template<bool Odd>
+void Foam::lbm::LbmSolver<L, Real>::kernel()
+{
+    const relaxationRates<Real> r{Real(rates_.omegaPlus), Real(rates_.omegaMinus)};
+
+    if (magSqr(force_) > 0)
+    {
+        const Real F[3] = {Real(force_.x()), Real(force_.y()), Real(force_.z())};
+        streamCollideAA<L, Real, Odd, true>(f_.data(), grid_, r, F, stats_);
+    }
+    else
+    {
+        const Real F[3] = {0, 0, 0};
+        streamCollideAA<L, Real, Odd, false>(f_.data(), grid_, r, F, stats_);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class L, class Real>
+Foam::lbm::LbmSolver<L, Real>::LbmSolver
+(
+    const latticeDomain& domain,
+    const List<vector>& wallU,
+    const relaxationRates<scalar>& rates,
+    const vector& force
+)
+:
+    lbmSolver(domain, wallU, rates, force),
+    grid_(),
+    f_(),
+    snapshot_(),
+    nSteps_(0),
+    snapshotSteps_(-1),
+    stats_(),
+    wallForces_(domain.walls().size(), Zero)
+{
+    setGrid();
+    f_.resize(std::size_t(L::Q)*grid_.blockSize);
+    setLinks();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class L, class Real>
+Foam::word Foam::lbm::LbmSolver<L, Real>::precision() const
+{
+    return std::is_same<Real, float>::value ? "single" : "double";
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::initialise
+(
+    const scalar rho,
+    const vector& u
+)
+{
+    const label n = domain_.nCells();
+    initialise(scalarField(n, rho), vectorField(n, u));
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::initialise
+(
+    const scalarField& rho,
+    const vectorField& u
+)
+{
+    const std::ptrdiff_t bs = grid_.blockSize;
+    Real* __restrict__ f = f_.data();
+
+    // Zero everything, ghosts included
+    const std::ptrdiff_t len = std::ptrdiff_t(f_.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < len; ++k)
+    {
+        f[k] = 0;
+    }
+
+    #pragma omp parallel for collapse(2) schedule(static)
+    for (int z = 0; z < grid_.nz; ++z)
+    {
+        for (int y = 0; y < grid_.ny; ++y)
+        {
+            for (int x = 0; x < grid_.nx; ++x)
+            {
+                const label c = x + grid_.nx*(y + label(grid_.ny)*z);
+                const scalar r = rho[c];
+
+                // Pre-collision velocity such that (j + F/2)/rho = u
+                const vector v = u[c] - 0.5*force_/r;
+                const scalar v2 = magSqr(v);
+                const std::ptrdiff_t idx = grid_.index(x, y, z);
+
+                for (int i = 0; i < L::Q; ++i)
+                {
+                    const scalar cu =
+                        L::c[i][0]*v.x() + L::c[i][1]*v.y() + L::c[i][2]*v.z();
+                    const scalar feq =
+                        L::w[i]*r*(1 + 3*cu + 4.5*cu*cu - 1.5*v2);
+                    f[i*bs + idx] = Real(feq - L::w[i]);
+                }
+            }
+        }
+    }
+
+    nSteps_ = 0;
+    snapshotSteps_ = -1;
+    wallForces_ = Zero;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::moments
+(
+    scalarField& rho,
+    vectorField& u
+) const
+{
+    const label n = domain_.nCells();
+    rho.setSize(n);
+    u.setSize(n);
+
+    const std::ptrdiff_t bs = grid_.blockSize;
+    const Real* __restrict__ f = f_.data();
+
+    // After an odd number of steps the cell holds post-collision values in
+    // swapped slots, with momentum rho u + F/2; else pre-collision values
+    // with momentum rho u - F/2
+    const bool swapped = (nSteps_ % 2 == 1);
+    const vector halfF = (swapped ? -0.5 : 0.5)*force_;
+
+    #pragma omp parallel for collapse(2) schedule(static)
+    for (int z = 0; z < grid_.nz; ++z)
+    {
+        for (int y = 0; y < grid_.ny; ++y)
+        {
+            for (int x = 0; x < grid_.nx; ++x)
+            {
+                const std::ptrdiff_t idx = grid_.index(x, y, z);
+                scalar r = 0;
+                vector j = Zero;
+
+                for (int i = 0; i < L::Q; ++i)
+                {
+                    const int slot = swapped ? opposite(i) : i;
+                    const scalar fi = scalar(f[slot*bs + idx]) + L::w[i];
+                    r += fi;
+                    j += fi*vector(L::c[i][0], L::c[i][1], L::c[i][2]);
+                }
+
+                const label c = x + grid_.nx*(y + label(grid_.ny)*z);
+                rho[c] = r;
+                u[c] = (j + halfF)/r;
+            }
+        }
+    }
+}
+
+
+template<class L, class Real>
+Foam::labelVector Foam::lbm::LbmSolver<L, Real>::findBadCell
+(
+    const scalar rhoMin,
+    const scalar rhoMax
+) const
+{
+    const std::ptrdiff_t bs = grid_.blockSize;
+    const Real* f = f_.data();
+
+    for (int z = 0; z < grid_.nz; ++z)
+    {
+        for (int y = 0; y < grid_.ny; ++y)
+        {
+            for (int x = 0; x < grid_.nx; ++x)
+            {
+                const std::ptrdiff_t idx = grid_.index(x, y, z);
+
+                // The slot permutation does not change the sum
+                scalar r = 1;
+                for (int i = 0; i < L::Q; ++i)
+                {
+                    r += scalar(f[i*bs + idx]);
+                }
+
+                if (!std::isfinite(r) || r < rhoMin || r > rhoMax)
+                {
+                    return labelVector(x, y, z);
+                }
+            }
+        }
+    }
+
+    return labelVector(-1, -1, -1);
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::step()
+{
+    if (nSteps_ % 2 == 0)
+    {
+        kernel<false>();
+        boundaries<true>();
+    }
+    else
+    {
+        kernel<true>();
+        boundaries<false>();
+    }
+    ++nSteps_;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::snapshot()
+{
+    snapshot_.copy(f_);
+    snapshotSteps_ = nSteps_;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::restoreSnapshot()
+{
+    if (snapshotSteps_ < 0)
+    {
+        FatalErrorInFunction
+            << "No snapshot to restore" << abort(FatalError);
+    }
+    f_.copy(snapshot_);
+    nSteps_ = snapshotSteps_;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::write(Ostream& os) const
+{
+    os.writeEntry("lattice", word(L::name));
+    os.writeEntry("precision", precision());
+    os.writeEntry("cells", domain_.n());
+    os.writeEntry("nSteps", nSteps_);
+    os.writeEntry("blockSize", label(grid_.blockSize));
+    os.writeEntry("wallForces", wallForces_);
+
+    os.writeKeyword("populations");
+    os.write
+    (
+        reinterpret_cast<const char*>(f_.data()),
+        std::streamsize(f_.size()*sizeof(Real))
+    );
+    os  << token::END_STATEMENT << nl;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
+{
+    auto expect = [&](const char* key)
+    {
+        word k;
+        is >> k;
+        if (k != key)
+        {
+            FatalIOErrorInFunction(is)
+                << "Expected entry '" << key << "', found '" << k << "'"
+                << exit(FatalIOError);
+        }
+    };
+    auto endStatement = [&]()
+    {
+        token t(is);
+        if (!t.isPunctuation() || t.pToken() != token::END_STATEMENT)
+        {
+            FatalIOErrorInFunction(is)
+                << "Expected ';', found " << t.info() << exit(FatalIOError);
+        }
+    };
+
+    word lattice, prec;
+    labelVector cells;
+    label steps, blockSize;
+
+    expect("lattice");   is >> lattice;   endStatement();
+    expect("precision"); is >> prec;      endStatement();
+    expect("cells");     is >> cells;     endStatement();
+    expect("nSteps");    is >> steps;     endStatement();
+    expect("blockSize"); is >> blockSize; endStatement();
+    expect("wallForces"); is >> wallForces_; endStatement();
+
+    if
+    (
+        lattice != L::name || prec != precision() || cells != domain_.n()
+     || blockSize != label(grid_.blockSize)
+    )
+    {
+        FatalIOErrorInFunction(is)
+            << "The saved state is for lattice " << lattice << ", precision "
+            << prec << ", cells " << cells << "; the case selects "
+            << L::name << ", " << precision() << ", " << domain_.n() << nl
+            << "    Restart with the settings of the saved run, or start"
+            << " from the start time" << exit(FatalIOError);
+    }
+
+    expect("populations");
+    is.read
+    (
+        reinterpret_cast<char*>(f_.data()),
+        std::streamsize(f_.size()*sizeof(Real))
+    );
+    endStatement();
+
+    if (!is.good())
+    {
+        FatalIOErrorInFunction(is)
+            << "Truncated or unreadable population data"
+            << exit(FatalIOError);
+    }
+
+    nSteps_ = steps;
+    snapshotSteps_ = -1;
+}
+
+
+// ************************************************************************* //

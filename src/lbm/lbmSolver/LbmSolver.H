@@ -1,0 +1,176 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::lbm::LbmSolver
+
+Description
+    The lattice-Boltzmann solver of lattice L in precision Real: populations
+    in one ghost-padded structure-of-arrays block per direction, advanced
+    in place by the AA-pattern kernel (streamCollideAA.H).
+
+    Boundaries live on the ghost layer, as two lists of links built once:
+    - periodic links copy a ghost slot from (before an odd step) or to
+      (after it) its periodic image;
+    - wall links bounce back half-way with Ladd's moving-wall term
+      t_i = 2 w_i rho0 (c_i . u_w)/c_s^2, and sum the momentum exchange
+      into the force on each wall.
+    After an even (local) step the post-collision populations that leave
+    through the boundary are written into the ghosts that the next odd
+    step reads (fillGhosts); after an odd step the populations written
+    into ghosts are brought back (fixGhosts). Each boundary population is
+    touched once per step, so the wall force of every step is known when
+    the step ends.
+
+SourceFiles
+    LbmSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lbm_LbmSolver_H
+#define lbm_LbmSolver_H
+
+#include "lbmSolver.H"
+#include "alignedArray.H"
+#include <vector>
+
+namespace Foam
+{
+namespace lbm
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class LbmSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class L, class Real>
+class LbmSolver
+:
+    public lbmSolver
+{
+    // Private Data
+
+        //- Padded grid
+        latticeGrid grid_;
+
+        //- Populations (shifted by their weights), Q blocks
+        alignedArray<Real> f_;
+
+        //- Snapshot of f_ for the watchdog
+        alignedArray<Real> snapshot_;
+
+        //- Steps since initialisation, and of the snapshot
+        label nSteps_;
+        label snapshotSteps_;
+
+        //- Watched quantities of the last step
+        kernelStats stats_;
+
+        //- Force on each wall in the last step
+        List<vector> wallForces_;
+
+        //- Periodic links: ghost and image (slot-resolved indices)
+        std::vector<std::ptrdiff_t> periodicGhost_;
+        std::vector<std::ptrdiff_t> periodicImage_;
+
+        //- A bounce-back link: population i enters cell x from the wall
+        struct wallLink
+        {
+            std::ptrdiff_t in;      //!< slot i of cell x
+            std::ptrdiff_t ghost;   //!< slot opp(i) of ghost x - c_i
+            Real term;              //!< moving-wall term t_i
+            int dir;                //!< i
+        };
+
+        //- Wall links, grouped by wall
+        List<std::vector<wallLink>> wallLinks_;
+
+
+    // Private Member Functions
+
+        //- Build the padded grid and the link lists
+        void setGrid();
+        void setLinks();
+
+        //- Boundary pass after an even step (fill) or odd step (fix)
+        template<bool Fill>
+        void boundaries();
+
+        //- Run the kernel of the given parity
+        template<bool Odd>
+        void kernel();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("LbmSolver");
+
+
+    // Constructors
+
+        LbmSolver
+        (
+            const latticeDomain& domain,
+            const List<vector>& wallU,
+            const relaxationRates<scalar>& rates,
+            const vector& force
+        );
+
+
+    //- Destructor
+    virtual ~LbmSolver() = default;
+
+
+    // Member Functions
+
+        virtual word lattice() const { return L::name; }
+        virtual word precision() const;
+        virtual label Q() const { return L::Q; }
+        virtual label bytesPerCell() const { return 2*L::Q*sizeof(Real); }
+
+        virtual void initialise(const scalar rho, const vector& u);
+        virtual void initialise(const scalarField& rho, const vectorField& u);
+        virtual label nSteps() const { return nSteps_; }
+        virtual void moments(scalarField& rho, vectorField& u) const;
+        virtual labelVector findBadCell
+        (
+            const scalar rhoMin,
+            const scalar rhoMax
+        ) const;
+
+        virtual void step();
+        virtual const kernelStats& stats() const { return stats_; }
+        virtual const List<vector>& wallForces() const { return wallForces_; }
+
+        virtual void snapshot();
+        virtual label snapshotSteps() const { return snapshotSteps_; }
+        virtual void restoreSnapshot();
+
+        virtual void write(Ostream& os) const;
+        virtual void read(Istream& is);
+
+
+        // Access for kernels of other modules (coupling, benchmarks)
+
+            const latticeGrid& grid() const { return grid_; }
+            Real* data() { return f_.data(); }
+            const Real* data() const { return f_.data(); }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace lbm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "LbmSolver.C"
+#endif
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,197 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later (this file is part of lbmDemFoam, which links
+  OpenFOAM)
+-------------------------------------------------------------------------------
+Class
+    Foam::solverModule
+
+Description
+    Abstract base of the physics modules that the host application
+    lbmDemFoam runs: the lattice-Boltzmann fluid, the DEM particles and their
+    coupling. A case lists its modules in system/controlDict; each is
+    constructed by run-time selection from the library that registers it,
+    so the host links no physics code.
+
+    A module is a regIOobject registered in the Time object registry under
+    its name: function objects find it there, and Time::write() calls
+    writeObject() at write times, which writes the module state (restart
+    data and visualisation files).
+
+    One step of the host:
+    \verbatim
+        ++runTime;
+        for each module: module.evolve();   // in the order of the list
+        runTime.write();
+    \endverbatim
+
+Usage
+    In system/controlDict:
+    \verbatim
+    modules
+    {
+        fluid                   // module name (and default type)
+        {
+            type    fluid;      // optional, defaults to the name
+            libs    (LBM);      // libraries to load: LBM or "libLBM.so"
+        }
+    }
+    \endverbatim
+
+    \table
+        Property | Description                           | Required | Default
+        type     | module type registered by a library   | no  | entry name
+        libs     | libraries that register the type      | yes |
+    \endtable
+
+SourceFiles
+    solverModule.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solverModule_H
+#define solverModule_H
+
+#include "regIOobject.H"
+#include "Time.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class solverModule Declaration
+\*---------------------------------------------------------------------------*/
+
+class solverModule
+:
+    public regIOobject
+{
+protected:
+
+    // Protected Data
+
+        //- The run time (non-const: a module may set the time step)
+        Time& runTime_;
+
+        //- The module entry in controlDict (type, libs, options)
+        const dictionary moduleDict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("solverModule");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            solverModule,
+            dictionary,
+            (
+                const word& name,
+                Time& runTime,
+                const dictionary& moduleDict
+            ),
+            (name, runTime, moduleDict)
+        );
+
+
+    // Constructors
+
+        //- Construct and register in the Time registry under name
+        solverModule
+        (
+            const word& name,
+            Time& runTime,
+            const dictionary& moduleDict
+        );
+
+
+    //- Select from the controlDict entry (type defaults to name)
+    static autoPtr<solverModule> New
+    (
+        const word& name,
+        Time& runTime,
+        const dictionary& moduleDict
+    );
+
+
+    //- Destructor
+    virtual ~solverModule() = default;
+
+
+    // Member Functions
+
+        //- The run time
+        const Time& runTime() const
+        {
+            return runTime_;
+        }
+
+        //- The time step the module wants (s)
+        virtual scalar deltaT() const = 0;
+
+        //- True if deltaT() is the only step the module can take
+        //  (e.g. the lattice time step); false if it is an upper bound
+        //  (e.g. a DEM step that can be sub-cycled)
+        virtual bool fixedDeltaT() const
+        {
+            return false;
+        }
+
+        //- Told the step the host will take (the module may sub-cycle)
+        virtual void setDeltaT(const scalar deltaT)
+        {}
+
+        //- Advance the module from t - deltaT to t (runTime already moved)
+        virtual void evolve() = 0;
+
+        //- Append the module's watched quantities to a progress line
+        virtual void report(Ostream& os) const
+        {}
+
+        //- Load the state of the current time directory (-postProcess).
+        //  Returns false if that time holds no state of this module.
+        virtual bool readState() = 0;
+
+        //- Write the module state into the current time directory
+        virtual bool writeState() const = 0;
+
+        //- Called once after the last step (summaries, files to close)
+        virtual void end()
+        {}
+
+
+        // regIOobject
+
+            //- No single-stream representation; see writeState()
+            virtual bool writeData(Ostream&) const
+            {
+                return true;
+            }
+
+            //- Write the module state at write times
+            virtual bool writeObject
+            (
+                IOstream::streamFormat fmt,
+                IOstream::versionNumber ver,
+                IOstream::compressionType cmp,
+                const bool valid
+            ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

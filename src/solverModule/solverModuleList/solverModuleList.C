@@ -1,0 +1,386 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "solverModuleList.H"
+#include "argList.H"
+#include "timeSelector.H"
+#include "functionObjectList.H"
+#include "dlLibraryTable.H"
+#include "OSspecific.H"
+#include "fileNameList.H"
+#include "IOmanip.H"
+#include <csignal>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// "LBM" -> "libLBM.so"; "libLBM.so" and paths unchanged
+Foam::fileName libraryFileName(const Foam::word& name)
+{
+    if (name.hasExt() || name.find('/') != std::string::npos)
+    {
+        return Foam::fileName(name);
+    }
+    return Foam::fileName("lib" + name + ".so");
+}
+
+
+// Libraries of the project that a case could name
+Foam::wordList availableLibraries()
+{
+    Foam::wordList libs;
+    const Foam::fileName dir(Foam::getEnv("FOAM_USER_LIBBIN"));
+    if (!dir.empty())
+    {
+        for (const Foam::fileName& f : Foam::readDir(dir, Foam::fileName::FILE))
+        {
+            if (f.hasExt("so"))
+            {
+                libs.append(f.name());
+            }
+        }
+    }
+    Foam::sort(libs);
+    return libs;
+}
+
+
+volatile std::sig_atomic_t interruptSignal = 0;
+
+extern "C" void onInterrupt(int sig)
+{
+    interruptSignal = sig;
+
+    // A second signal terminates as usual
+    std::signal(sig, SIG_DFL);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::solverModuleList::loadLibraries
+(
+    const word& name,
+    const dictionary& moduleDict
+)
+{
+    const entry* libsEntry = moduleDict.findEntry("libs", keyType::LITERAL);
+
+    if (!libsEntry)
+    {
+        FatalIOErrorInFunction(moduleDict)
+            << "Module " << name << " has no 'libs' entry" << nl
+            << "    Name the libraries that register it, e.g. libs (LBM);"
+            << nl << "    Available libraries: " << availableLibraries()
+            << exit(FatalIOError);
+    }
+
+    const wordList libs(libsEntry->stream());
+
+    for (const word& lib : libs)
+    {
+        const fileName libName(libraryFileName(lib));
+
+        if (!runTime_.libs().open(libName, false))
+        {
+            std::string message;
+            void* handle = Foam::dlOpen(libName, message);
+            if (handle)
+            {
+                Foam::dlClose(handle);
+            }
+
+            FatalIOErrorInFunction(moduleDict)
+                << "Cannot load library " << libName
+                << " for module " << name << nl
+                << "    " << message.c_str() << nl
+                << "    Available libraries in FOAM_USER_LIBBIN ("
+                << getEnv("FOAM_USER_LIBBIN") << "):" << nl
+                << "    " << availableLibraries() << nl
+                << "    Build them with ./Allwmake and source etc/bashrc"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::solverModuleList::setDeltaT()
+{
+    scalar fixedDt = -1;
+    word fixedName;
+    scalar maxDt = GREAT;
+
+    for (const solverModule& m : modules_)
+    {
+        const scalar dt = m.deltaT();
+
+        if (m.fixedDeltaT())
+        {
+            if (fixedDt > 0 && mag(dt - fixedDt) > 1e-12*fixedDt)
+            {
+                FatalErrorInFunction
+                    << "Modules " << fixedName << " and " << m.name()
+                    << " each need a fixed time step, and these differ: "
+                    << fixedDt << " s and " << dt << " s" << nl
+                    << exit(FatalError);
+            }
+            fixedDt = dt;
+            fixedName = m.name();
+        }
+        else
+        {
+            maxDt = min(maxDt, dt);
+        }
+    }
+
+    const scalar dt = (fixedDt > 0 ? fixedDt : maxDt);
+
+    if (!(dt > 0) || dt >= GREAT)
+    {
+        FatalErrorInFunction
+            << "No module sets a time step" << exit(FatalError);
+    }
+
+    runTime_.setDeltaT(dt, false);
+
+    for (solverModule& m : modules_)
+    {
+        m.setDeltaT(dt);
+    }
+
+    Info<< "Time step deltaT = " << dt << " s (set by the modules;"
+        << " the deltaT of controlDict is not used)" << nl;
+
+    const scalar nSteps =
+        (runTime_.endTime().value() - runTime_.value())/dt;
+
+    Info<< "Steps to endTime " << runTime_.endTime().value() << " s: "
+        << label(nSteps + 0.5) << nl << endl;
+
+    if (reportInterval_ <= 0)
+    {
+        reportInterval_ = max(label(1), label(nSteps/20 + 0.5));
+    }
+}
+
+
+void Foam::solverModuleList::printProgress() const
+{
+    const label steps = runTime_.timeIndex() - startIndex_;
+    const scalar elapsed = clock_.elapsedTime();
+    const scalar t0 = runTime_.startTime().value();
+    const scalar t1 = runTime_.endTime().value();
+    const scalar progress =
+        (t1 > t0 ? (runTime_.value() - t0)/(t1 - t0) : 1);
+    const scalar eta =
+        (progress > SMALL ? elapsed*(1 - progress)/progress : 0);
+
+    Info<< "Step " << runTime_.timeIndex()
+        << "  t = " << runTime_.timeName() << " s"
+        << "  (" << setprecision(3) << 100*progress << "%)"
+        << "  elapsed " << elapsed << " s"
+        << "  left " << eta << " s"
+        << "  (" << steps << " steps)" << setprecision(6);
+
+    for (const solverModule& m : modules_)
+    {
+        Info<< nl << "    " << m.name() << ": ";
+        m.report(Info);
+    }
+    Info<< endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::solverModuleList::solverModuleList(Time& runTime)
+:
+    runTime_(runTime),
+    modules_(),
+    reportInterval_
+    (
+        runTime.controlDict().getOrDefault<label>("reportInterval", 0)
+    ),
+    clock_(),
+    startIndex_(runTime.timeIndex()),
+    checkedFunctionObjects_(false)
+{
+    const dictionary& controlDict = runTime.controlDict();
+    const dictionary* modulesDict = controlDict.findDict("modules");
+
+    if (!modulesDict || modulesDict->empty())
+    {
+        FatalIOErrorInFunction(controlDict)
+            << "No 'modules' dictionary in " << controlDict.name() << nl
+            << "    A case lists the modules it runs, e.g." << nl
+            << "    modules { fluid { type fluid; libs (LBM); } }" << nl
+            << "    Available libraries: " << availableLibraries()
+            << exit(FatalIOError);
+    }
+
+    // Load every library first: a coupling module looks up the others
+    for (const entry& e : *modulesDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(*modulesDict)
+                << "Entry " << e.keyword() << " of 'modules' is not a"
+                << " dictionary; each module is name { type ...; libs (...); }"
+                << exit(FatalIOError);
+        }
+        loadLibraries(e.keyword(), e.dict());
+    }
+
+    for (const entry& e : *modulesDict)
+    {
+        Info<< "Module " << e.keyword() << nl;
+        modules_.append(solverModule::New(e.keyword(), runTime, e.dict()).ptr());
+        Info<< endl;
+    }
+
+    setDeltaT();
+
+    // Write the state and stop on Ctrl-C or a kill, instead of losing it
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::solverModuleList::evolve()
+{
+    if (!checkedFunctionObjects_)
+    {
+        checkFunctionObjects();
+        checkedFunctionObjects_ = true;
+    }
+
+    for (solverModule& m : modules_)
+    {
+        m.evolve();
+    }
+}
+
+
+void Foam::solverModuleList::report() const
+{
+    const label steps = runTime_.timeIndex() - startIndex_;
+    const bool last = !(runTime_.value() < runTime_.endTime().value()
+        - 0.5*runTime_.deltaTValue());
+
+    if (last || steps % reportInterval_ == 0)
+    {
+        printProgress();
+    }
+}
+
+
+bool Foam::solverModuleList::interrupted()
+{
+    if (interruptSignal)
+    {
+        static bool reported = false;
+        if (!reported)
+        {
+            Info<< nl << "Signal " << int(interruptSignal)
+                << " caught: writing the current state and stopping"
+                << nl << endl;
+            reported = true;
+        }
+        return true;
+    }
+    return false;
+}
+
+
+void Foam::solverModuleList::end()
+{
+    for (solverModule& m : modules_)
+    {
+        m.end();
+    }
+}
+
+
+void Foam::solverModuleList::checkFunctionObjects() const
+{
+    const dictionary* functionsDict =
+        runTime_.controlDict().findDict("functions");
+
+    if (!functionsDict)
+    {
+        return;
+    }
+
+    wordHashSet constructed;
+    const functionObjectList& functions = runTime_.functionObjects();
+    forAll(functions, i)
+    {
+        constructed.insert(functions[i].name());
+    }
+
+    for (const entry& e : *functionsDict)
+    {
+        if
+        (
+            e.isDict()
+         && e.dict().getOrDefault<bool>("enabled", true)
+         && !constructed.found(e.keyword())
+        )
+        {
+            FatalIOErrorInFunction(e.dict())
+                << "Function object " << e.keyword()
+                << " could not be constructed (see the warning above):"
+                << " check its 'type' and 'libs' entries" << nl
+                << "    Available libraries: " << availableLibraries()
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::solverModuleList::postProcess(const argList& args)
+{
+    instantList timeDirs = timeSelector::select0(runTime_, args);
+
+    functionObjectList& functions =
+        runTime_.functionObjects();
+    functions.on();
+    functions.read();
+    checkFunctionObjects();
+
+    forAll(timeDirs, timei)
+    {
+        runTime_.setTime(timeDirs[timei], timei);
+
+        Info<< "Time = " << runTime_.timeName() << endl;
+
+        bool found = false;
+        for (solverModule& m : modules_)
+        {
+            found = m.readState() || found;
+        }
+
+        if (!found)
+        {
+            Info<< "    no module state in " << runTime_.timeName()
+                << ", skipped" << nl << endl;
+            continue;
+        }
+
+        functions.execute();
+        Info<< endl;
+    }
+
+    functions.end();
+}
+
+
+// ************************************************************************* //

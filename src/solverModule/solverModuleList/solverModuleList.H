@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::solverModuleList
+
+Description
+    The modules of a case, read from the \c modules dictionary of
+    system/controlDict: loads their libraries (a library that cannot be
+    loaded is a fatal error naming the file, the entry and what is
+    available, not OpenFOAM's warning for \c libs), constructs the modules in
+    the order listed, agrees the time step between them, advances them and
+    re-runs function objects on written times (-postProcess) without a mesh.
+
+    The time step: modules with a fixed step (the lattice) must agree; the
+    others give an upper bound and sub-cycle. The host sets Time's deltaT
+    to the result; the deltaT entry of controlDict is not used.
+
+Usage
+    \verbatim
+    modules
+    {
+        fluid
+        {
+            type    fluid;
+            libs    (LBM);
+        }
+    }
+
+    reportInterval  100;    // steps between progress lines (optional)
+    \endverbatim
+
+SourceFiles
+    solverModuleList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solverModuleList_H
+#define solverModuleList_H
+
+#include "solverModule.H"
+#include "PtrList.H"
+#include "clockTime.H"
+
+namespace Foam
+{
+
+class argList;
+
+/*---------------------------------------------------------------------------*\
+                      Class solverModuleList Declaration
+\*---------------------------------------------------------------------------*/
+
+class solverModuleList
+{
+    // Private Data
+
+        Time& runTime_;
+
+        //- The modules, in the order of controlDict
+        PtrList<solverModule> modules_;
+
+        //- Steps between progress lines
+        label reportInterval_;
+
+        //- Wall clock since the first step
+        clockTime clock_;
+
+        //- Time index at the start of this run
+        label startIndex_;
+
+        //- Function objects have been checked (after the first step)
+        bool checkedFunctionObjects_;
+
+
+    // Private Member Functions
+
+        //- Load the libraries of one module entry, fatal on failure
+        void loadLibraries(const word& name, const dictionary& moduleDict);
+
+        //- Agree the step between modules and set it in Time
+        void setDeltaT();
+
+        //- Print one progress line
+        void printProgress() const;
+
+
+public:
+
+    // Constructors
+
+        //- Read the modules dictionary of controlDict and construct them
+        explicit solverModuleList(Time& runTime);
+
+
+    // Member Functions
+
+        //- Advance every module by one step (runTime already moved)
+        void evolve();
+
+        //- Print a progress line every reportInterval steps and at the end
+        void report() const;
+
+        //- Finish every module (after the last step)
+        void end();
+
+        //- True once SIGINT or SIGTERM arrived: the host writes the
+        //  current state and stops (a second signal stops at once)
+        static bool interrupted();
+
+        //- The modules
+        const PtrList<solverModule>& modules() const
+        {
+            return modules_;
+        }
+
+        //- Re-run the function objects on the selected written times
+        void postProcess(const argList& args);
+
+        //- Fatal error if an enabled function object of controlDict
+        //  was not constructed (OpenFOAM only warns)
+        void checkFunctionObjects() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
