@@ -324,11 +324,21 @@ void Foam::lbm::LbmSolver<L, Real>::moments
     const std::ptrdiff_t bs = grid_.blockSize;
     const Real* __restrict__ f = f_.data();
 
-    // After an odd number of steps the cell holds post-collision values in
-    // swapped slots, with momentum rho u + F/2; else pre-collision values
-    // with momentum rho u - F/2
+    // After an odd number of steps the populations of time t at x are
+    // those the next (odd) step will read: slot opp(i) of x - c_i, ghosts
+    // included; else they sit in slot i of x. Both are pre-collision, with
+    // momentum rho u - F/2.
     const bool swapped = (nSteps_ % 2 == 1);
-    const vector halfF = (swapped ? -0.5 : 0.5)*force_;
+    const vector halfF = 0.5*force_;
+
+    std::ptrdiff_t source[L::Q];
+    for (int i = 0; i < L::Q; ++i)
+    {
+        source[i] =
+            swapped
+          ? opposite(i)*bs - grid_.shift(L::c[i][0], L::c[i][1], L::c[i][2])
+          : i*bs;
+    }
 
     #pragma omp parallel for collapse(2) schedule(static)
     for (int z = 0; z < grid_.nz; ++z)
@@ -343,8 +353,7 @@ void Foam::lbm::LbmSolver<L, Real>::moments
 
                 for (int i = 0; i < L::Q; ++i)
                 {
-                    const int slot = swapped ? opposite(i) : i;
-                    const scalar fi = scalar(f[slot*bs + idx]) + L::w[i];
+                    const scalar fi = scalar(f[source[i] + idx]) + L::w[i];
                     r += fi;
                     j += fi*vector(L::c[i][0], L::c[i][1], L::c[i][2]);
                 }

@@ -109,10 +109,12 @@ Foam::string Foam::lbm::stabilityGuard::diagnose
         MaMax*Foam::sqrt(latticeUnits::cs2)*units.nu()
        /(Uref*latticeUnits::cs2*(tauMin - 0.5));
 
+    // At dx = dxMax/4 and Ma = MaMax/2, tau - 1/2 = 2 (tauMin - 1/2)
     os  << nl << "    No time step satisfies both tau > " << tauMin
         << " and Ma <= " << MaMax << " at dx = " << units.dx() << " m."
         << nl << "    Refine the lattice: dx below " << dxMax
-        << " m, e.g. dx " << 0.5*dxMax << ", with tau 0.8";
+        << " m, e.g. dx " << 0.25*dxMax << " with Ma " << 0.5*MaMax
+        << " (tau = " << 0.5 + 2*(tauMin - 0.5) << ")";
 
     return os.str();
 }

@@ -31,7 +31,7 @@ Usage
         wallStress
         {
             type            wallStress;
-            libs            (lbmDemFunctionObjects);
+            libs            (lbmFunctionObjects);
             walls           (top bottom);
             writeControl    timeStep;
             writeInterval   10;
@@ -42,7 +42,7 @@ Usage
     \table
         Property      | Description                     | Required | Default
         type          | wallStress                      | yes |
-        libs          | (lbmDemFunctionObjects)         | yes |
+        libs          | (lbmFunctionObjects)         | yes |
         module        | the fluid module                | no  | fluid
         walls         | walls to report                 | no  | all
         writePrecision| digits in the .dat file         | no  | 6

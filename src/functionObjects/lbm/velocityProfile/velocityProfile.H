@@ -24,7 +24,7 @@ Usage
     profile
     {
         type            velocityProfile;
-        libs            (lbmDemFunctionObjects);
+        libs            (lbmFunctionObjects);
         direction       z;
         writeControl    writeTime;
     }
@@ -33,7 +33,7 @@ Usage
     \table
         Property      | Description                     | Required | Default
         type          | velocityProfile                 | yes |
-        libs          | (lbmDemFunctionObjects)         | yes |
+        libs          | (lbmFunctionObjects)         | yes |
         module        | the fluid module                | no  | fluid
         direction     | height direction: x, y or z     | no  | z
         writePrecision| digits in the .dat files        | no  | 6
