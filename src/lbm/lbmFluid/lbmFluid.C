@@ -111,9 +111,11 @@ void Foam::lbmFluid::watchdogFail(const word& reason)
     fileName written;
     if (solver_->snapshotSteps() >= 0)
     {
+        // Write it as a regular time directory (uniform/time included), so
+        // that startFrom latestTime continues from it
         solver_->restoreSnapshot();
         runTime_.setTime(snapshotTime_, snapshotIndex_);
-        writeState();
+        runTime_.writeNow();
         written = runTime_.timePath();
     }
 

@@ -6,6 +6,7 @@
 #include "stabilityGuard.H"
 #include "OStringStream.H"
 #include "error.H"
+#include "inputChecks.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -131,9 +132,12 @@ void Foam::lbm::stabilityGuard::check
 
     if (!reason.empty())
     {
-        FatalIOErrorInFunction(dict)
-            << "Outside the stability envelope: " << reason.c_str() << nl
-            << exit(FatalIOError);
+        inputChecks::fatal
+        (
+            dict,
+            units.stepKey(),
+            "Outside the stability envelope: " + reason
+        );
     }
 
     if (Uref > 0 && units.Ma(Uref) > MaWarn)

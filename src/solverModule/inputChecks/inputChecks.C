@@ -76,6 +76,17 @@ void Foam::inputChecks::fatal
 }
 
 
+std::string Foam::inputChecks::listText(const wordList& words)
+{
+    std::string s("(");
+    forAll(words, i)
+    {
+        s += (i ? " " : "") + words[i];
+    }
+    return s + ")";
+}
+
+
 Foam::string Foam::inputChecks::location
 (
     const dictionary& dict,
@@ -186,11 +197,9 @@ Foam::word Foam::inputChecks::getChoice
         return deflt;
     }
 
-    OStringStream allowedText;
-    allowedText << allowed;
+    const std::string allowedText(listText(allowed));
 
-    const word v =
-        get<word>(dict, key, "Allowed values: " + allowedText.str());
+    const word v = get<word>(dict, key, "Allowed values: " + allowedText);
 
     if (!allowed.found(v))
     {
@@ -198,7 +207,7 @@ Foam::word Foam::inputChecks::getChoice
         (
             dict, key,
             "Entry '" + key + "' = " + v + " is not a valid choice."
-            "\n    Allowed values: " + allowedText.str()
+            "\n    Allowed values: " + allowedText
         );
     }
     return v;

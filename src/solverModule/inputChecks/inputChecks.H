@@ -36,6 +36,9 @@ namespace inputChecks
     const std::string& message
 );
 
+//- A word list as "(a b c)" (no size prefix, no quotes), for messages
+std::string listText(const wordList& words);
+
 //- The file (top-level dictionary) and line of an entry, for messages
 string location(const dictionary& dict, const word& key);
 

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solverModule.H"
+#include "inputChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -59,13 +60,13 @@ Foam::autoPtr<Foam::solverModule> Foam::solverModule::New
         FatalIOErrorInFunction(moduleDict)
             << "Unknown module type " << moduleType
             << " for module " << name << nl << nl
-            << "Valid module types (registered by the libraries loaded) :"
-            << nl
-            << (
+            << "Valid module types (registered by the libraries loaded): "
+            << inputChecks::listText
+               (
                    dictionaryConstructorTablePtr_
                  ? dictionaryConstructorTablePtr_->sortedToc()
                  : wordList()
-               )
+               ).c_str()
             << nl
             << "Check the 'type' and 'libs' entries of module " << name
             << exit(FatalIOError);

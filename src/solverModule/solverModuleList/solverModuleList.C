@@ -11,6 +11,7 @@
 #include "OSspecific.H"
 #include "fileNameList.H"
 #include "IOmanip.H"
+#include "inputChecks.H"
 #include <csignal>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -29,8 +30,8 @@ Foam::fileName libraryFileName(const Foam::word& name)
 }
 
 
-// Libraries of the project that a case could name
-Foam::wordList availableLibraries()
+// Libraries of the project that a case could name, as "(a b c)"
+std::string availableLibraries()
 {
     Foam::wordList libs;
     const Foam::fileName dir(Foam::getEnv("FOAM_USER_LIBBIN"));
@@ -45,7 +46,7 @@ Foam::wordList availableLibraries()
         }
     }
     Foam::sort(libs);
-    return libs;
+    return Foam::inputChecks::listText(libs);
 }
 
 
@@ -77,7 +78,7 @@ void Foam::solverModuleList::loadLibraries
         FatalIOErrorInFunction(moduleDict)
             << "Module " << name << " has no 'libs' entry" << nl
             << "    Name the libraries that register it, e.g. libs (LBM);"
-            << nl << "    Available libraries: " << availableLibraries()
+            << nl << "    Available libraries: " << availableLibraries().c_str()
             << exit(FatalIOError);
     }
 
@@ -97,12 +98,12 @@ void Foam::solverModuleList::loadLibraries
             }
 
             FatalIOErrorInFunction(moduleDict)
-                << "Cannot load library " << libName
+                << "Cannot load library " << libName.c_str()
                 << " for module " << name << nl
                 << "    " << message.c_str() << nl
                 << "    Available libraries in FOAM_USER_LIBBIN ("
-                << getEnv("FOAM_USER_LIBBIN") << "):" << nl
-                << "    " << availableLibraries() << nl
+                << getEnv("FOAM_USER_LIBBIN").c_str() << "):" << nl
+                << "    " << availableLibraries().c_str() << nl
                 << "    Build them with ./Allwmake and source etc/bashrc"
                 << exit(FatalIOError);
         }
@@ -209,7 +210,8 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
     ),
     clock_(),
     startIndex_(runTime.timeIndex()),
-    checkedFunctionObjects_(false)
+    checkedFunctionObjects_(false),
+    timeOrigin_(0)
 {
     const dictionary& controlDict = runTime.controlDict();
     const dictionary* modulesDict = controlDict.findDict("modules");
@@ -220,7 +222,7 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
             << "No 'modules' dictionary in " << controlDict.name() << nl
             << "    A case lists the modules it runs, e.g." << nl
             << "    modules { fluid { type fluid; libs (LBM); } }" << nl
-            << "    Available libraries: " << availableLibraries()
+            << "    Available libraries: " << availableLibraries().c_str()
             << exit(FatalIOError);
     }
 
@@ -246,6 +248,14 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
 
     setDeltaT();
 
+    const scalar dt = runTime_.deltaTValue();
+    timeOrigin_ = runTime_.value() - runTime_.timeIndex()*dt;
+    // A run that started at 0 (time names round the restart value)
+    if (mag(timeOrigin_) < 0.5*dt)
+    {
+        timeOrigin_ = 0;
+    }
+
     // Write the state and stop on Ctrl-C or a kill, instead of losing it
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
@@ -256,6 +266,12 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
 
 void Foam::solverModuleList::evolve()
 {
+    runTime_.setTime
+    (
+        timeOrigin_ + runTime_.timeIndex()*runTime_.deltaTValue(),
+        runTime_.timeIndex()
+    );
+
     if (!checkedFunctionObjects_)
     {
         checkFunctionObjects();
@@ -339,7 +355,7 @@ void Foam::solverModuleList::checkFunctionObjects() const
                 << "Function object " << e.keyword()
                 << " could not be constructed (see the warning above):"
                 << " check its 'type' and 'libs' entries" << nl
-                << "    Available libraries: " << availableLibraries()
+                << "    Available libraries: " << availableLibraries().c_str()
                 << exit(FatalIOError);
         }
     }

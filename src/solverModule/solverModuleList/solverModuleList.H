@@ -73,6 +73,11 @@ class solverModuleList
         //- Function objects have been checked (after the first step)
         bool checkedFunctionObjects_;
 
+        //- Time of index 0: t = origin + index deltaT, without the drift
+        //  of summing deltaT (a restarted run names its times as the
+        //  unsplit run does)
+        scalar timeOrigin_;
+
 
     // Private Member Functions
 
