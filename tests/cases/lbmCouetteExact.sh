@@ -3,7 +3,8 @@
 # Plane Couette flow is exact with Ladd's moving-wall bounce-back for any
 # tau: profile u = U z/H to round-off and wall shear stress mu U/H to 1e-10
 # relative (double), for BGK and TRT, D3Q15 and D3Q19, tau near 1/2 included.
-# Single precision: 1e-5 (profile), 1e-4 (stress). Also reads the VTK output back with VTK's reader.
+# Single precision: 1e-5 (profile), 1e-4 (stress). Also reads the VTK output
+# back with VTK's reader, and checks that no DEM code is loaded.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -42,6 +43,12 @@ make()
 # Time to converge ~ 5 H^2/nu; nu is fixed, tau sets the time step only
 make bgk15 D3Q15 BGK double 0.8 0.008
 check bgk15 1e-12 1e-10
+
+# A fluid-only case loads no DEM or coupling code
+checkGrep bgk15/log.lbmDemFoam "^Project libraries loaded: \(.*libLBM.so" "libLBM loaded"
+grep "^Project libraries loaded:" bgk15/log.lbmDemFoam | grep -Eq "DEM|coupling|Coupling" \
+    && fail "a fluid-only case loaded DEM or coupling code: $(grep '^Project libraries' bgk15/log.lbmDemFoam)"
+note "ok: no DEM or coupling library loaded"
 make trt15 D3Q15 TRT double 1.5 0.008
 check trt15 1e-12 1e-10
 make trt19 D3Q19 TRT double 0.8 0.008

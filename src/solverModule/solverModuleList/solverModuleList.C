@@ -13,6 +13,7 @@
 #include "IOmanip.H"
 #include "inputChecks.H"
 #include <csignal>
+#include <link.h>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -47,6 +48,20 @@ std::string availableLibraries()
     }
     Foam::sort(libs);
     return Foam::inputChecks::listText(libs);
+}
+
+
+// Shared objects of this process that live in FOAM_USER_LIBBIN
+int collectProjectLibrary(dl_phdr_info* info, size_t, void* data)
+{
+    auto& names = *static_cast<Foam::wordList*>(data);
+    const std::string path(info->dlpi_name ? info->dlpi_name : "");
+    const std::string dir(Foam::getEnv("FOAM_USER_LIBBIN"));
+    if (!dir.empty() && path.compare(0, dir.size(), dir) == 0)
+    {
+        names.append(Foam::fileName(path).name());
+    }
+    return 0;
 }
 
 
@@ -276,6 +291,14 @@ void Foam::solverModuleList::evolve()
     {
         checkFunctionObjects();
         checkedFunctionObjects_ = true;
+
+        // What the case made this process load (a fluid-only case loads no
+        // DEM code, a dry granular case no fluid code)
+        wordList libs;
+        dl_iterate_phdr(collectProjectLibrary, &libs);
+        Foam::sort(libs);
+        Info<< "Project libraries loaded: "
+            << inputChecks::listText(libs).c_str() << nl << endl;
     }
 
     for (solverModule& m : modules_)
