@@ -87,6 +87,7 @@ struct relaxationRates
 //- Watched quantities of one step
 struct kernelStats
 {
+    long step = -1;         //!< step they were measured at (-1: never)
     double mass = 0;
     double rhoMin = 0;
     double rhoMax = 0;
@@ -96,8 +97,10 @@ struct kernelStats
 
 //- One stream-collide step of all interior cells.
 //  Odd selects the odd (streaming) half of the AA pattern; Forced adds
-//  the Guo force density F (lattice units).
-template<class L, class Real, bool Odd, bool Forced>
+//  the Guo force density F (lattice units); Stats measures the watched
+//  quantities (a few percent of the step: the watchdog asks for them
+//  every few steps only).
+template<class L, class Real, bool Odd, bool Forced, bool Stats>
 void streamCollideAA
 (
     Real* __restrict__ A,
@@ -237,20 +240,26 @@ void streamCollideAA
                     }
                 }
 
-                rowMass += rho;
-                rhoMin = rho < rhoMin ? rho : rhoMin;
-                rhoMax = rho > rhoMax ? rho : rhoMax;
-                u2Max = u2 > u2Max ? u2 : u2Max;
+                if (Stats)
+                {
+                    rowMass += rho;
+                    rhoMin = rho < rhoMin ? rho : rhoMin;
+                    rhoMax = rho > rhoMax ? rho : rhoMax;
+                    u2Max = u2 > u2Max ? u2 : u2Max;
+                }
             }
 
             mass += double(rowMass);
         }
     }
 
-    stats.mass = mass;
-    stats.rhoMin = double(rhoMin);
-    stats.rhoMax = double(rhoMax);
-    stats.u2Max = double(u2Max);
+    if (Stats)
+    {
+        stats.mass = mass;
+        stats.rhoMin = double(rhoMin);
+        stats.rhoMax = double(rhoMax);
+        stats.u2Max = double(u2Max);
+    }
 }
 
 

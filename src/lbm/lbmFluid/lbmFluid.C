@@ -169,6 +169,7 @@ Foam::lbmFluid::lbmFluid
     acceleration_(dict_.getOrDefault<vector>("acceleration", Zero)),
     maxDensityDeviation_(0.2),
     snapshotInterval_(1000),
+    checkInterval_(10),
     snapshotTime_(runTime.value()),
     snapshotIndex_(runTime.timeIndex()),
     writeVTK_(dict_.getOrDefault<bool>("writeVTK", true)),
@@ -196,6 +197,10 @@ Foam::lbmFluid::lbmFluid
     (
         watch, "snapshotInterval", 1000, 0, labelMax
     );
+    checkInterval_ = inputChecks::getLabelOrDefault
+    (
+        watch, "checkInterval", 10, 1, labelMax
+    );
 
     List<vector> wallU(domain_->walls().size());
     forAll(wallU, wi)
@@ -219,6 +224,8 @@ Foam::lbmFluid::lbmFluid
         units_->toLatticeAcceleration(acceleration_),
         dict_
     );
+
+    solver_->setStatsInterval(checkInterval_);
 
     printSetup();
 
@@ -304,15 +311,19 @@ void Foam::lbmFluid::evolve()
     ++reportSteps_;
 
     const lbm::kernelStats& s = solver_->stats();
+    const bool measured = (s.step == solver_->nSteps() - 1);
 
-    if (!std::isfinite(s.mass))
+    if (measured && !std::isfinite(s.mass))
     {
         watchdogFail("non-finite populations (NaN or Inf)");
     }
     if
     (
-        s.rhoMin < 1 - maxDensityDeviation_
-     || s.rhoMax > 1 + maxDensityDeviation_
+        measured
+     && (
+            s.rhoMin < 1 - maxDensityDeviation_
+         || s.rhoMax > 1 + maxDensityDeviation_
+        )
     )
     {
         OStringStream os;
@@ -326,7 +337,7 @@ void Foam::lbmFluid::evolve()
         labelVector bad;
         if (!stateIsGood(bad))
         {
-            watchdogFail("bad density in the state to snapshot");
+            watchdogFail("density excursion or non-finite density, found in the state to snapshot");
         }
         solver_->snapshot();
         snapshotTime_ = runTime_.value();

@@ -16,8 +16,9 @@ Description
     derived from the cell size and one of tau, Ma or deltaT, and printed.
     Set-ups outside the stability envelope (stabilityGuard) stop before
     the first step. During the run a watchdog stops on a NaN or a density
-    excursion, writes the last state that passed its check (a snapshot
-    taken every snapshotInterval steps) and names the cell and step.
+    excursion (checked every checkInterval steps, as part of the kernel),
+    writes the last state that passed its check (a snapshot taken every
+    snapshotInterval steps) and names the cell and step.
 
     Output at write times: the restart state (time/fluid/state, binary,
     exact: a split run ends bitwise identical to an unsplit one) and,
@@ -50,6 +51,7 @@ Usage
     watchdog
     {
         maxDensityDeviation 0.2;    // |rho/rho0 - 1| allowed
+        checkInterval       10;     // steps between checks
         snapshotInterval    1000;   // steps; 0 keeps no snapshot
     }
 
@@ -127,6 +129,7 @@ class lbmFluid
 
             scalar maxDensityDeviation_;
             label snapshotInterval_;
+            label checkInterval_;
 
             //- Time value and index of the snapshot
             scalar snapshotTime_;

@@ -7,6 +7,7 @@
 #include "error.H"
 #include <cmath>
 #include <type_traits>
+#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -133,6 +134,43 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
 
 
 template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::sortLinks()
+{
+    // Visit memory in order: slot by slot, cell by cell
+    std::vector<std::size_t> order(periodicGhost_.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        order[k] = k;
+    }
+    std::sort
+    (
+        order.begin(), order.end(),
+        [&](std::size_t a, std::size_t b)
+        {
+            return periodicGhost_[a] < periodicGhost_[b];
+        }
+    );
+    std::vector<std::ptrdiff_t> g(order.size()), im(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        g[k] = periodicGhost_[order[k]];
+        im[k] = periodicImage_[order[k]];
+    }
+    periodicGhost_.swap(g);
+    periodicImage_.swap(im);
+
+    for (auto& links : wallLinks_)
+    {
+        std::sort
+        (
+            links.begin(), links.end(),
+            [](const wallLink& a, const wallLink& b) { return a.in < b.in; }
+        );
+    }
+}
+
+
+template<class L, class Real>
 template<bool Fill>
 void Foam::lbm::LbmSolver<L, Real>::boundaries()
 {
@@ -194,20 +232,21 @@ void Foam::lbm::LbmSolver<L, Real>::boundaries()
 
 
 template<class L, class Real>
-template<bool Odd>
+template<bool Odd, bool Forced>
 void Foam::lbm::LbmSolver<L, Real>::kernel()
 {
     const relaxationRates<Real> r{Real(rates_.omegaPlus), Real(rates_.omegaMinus)};
+    const Real F[3] = {Real(force_.x()), Real(force_.y()), Real(force_.z())};
 
-    if (magSqr(force_) > 0)
+    // Watched quantities of the state entering this step
+    if (nSteps_ % statsInterval_ == 0)
     {
-        const Real F[3] = {Real(force_.x()), Real(force_.y()), Real(force_.z())};
-        streamCollideAA<L, Real, Odd, true>(f_.data(), grid_, r, F, stats_);
+        streamCollideAA<L, Real, Odd, Forced, true>(f_.data(), grid_, r, F, stats_);
+        stats_.step = nSteps_;
     }
     else
     {
-        const Real F[3] = {0, 0, 0};
-        streamCollideAA<L, Real, Odd, false>(f_.data(), grid_, r, F, stats_);
+        streamCollideAA<L, Real, Odd, Forced, false>(f_.data(), grid_, r, F, stats_);
     }
 }
 
@@ -229,12 +268,14 @@ Foam::lbm::LbmSolver<L, Real>::LbmSolver
     snapshot_(),
     nSteps_(0),
     snapshotSteps_(-1),
+    statsInterval_(1),
     stats_(),
     wallForces_(domain.walls().size(), Zero)
 {
     setGrid();
     f_.resize(std::size_t(L::Q)*grid_.blockSize);
     setLinks();
+    sortLinks();
 }
 
 
@@ -407,14 +448,16 @@ Foam::labelVector Foam::lbm::LbmSolver<L, Real>::findBadCell
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::step()
 {
+    const bool forced = magSqr(force_) > 0;
+
     if (nSteps_ % 2 == 0)
     {
-        kernel<false>();
+        forced ? kernel<false, true>() : kernel<false, false>();
         boundaries<true>();
     }
     else
     {
-        kernel<true>();
+        forced ? kernel<true, true>() : kernel<true, false>();
         boundaries<false>();
     }
     ++nSteps_;

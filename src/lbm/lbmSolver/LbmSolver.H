@@ -64,6 +64,9 @@ class LbmSolver
         label nSteps_;
         label snapshotSteps_;
 
+        //- Steps between measurements of the watched quantities
+        label statsInterval_;
+
         //- Watched quantities of the last step
         kernelStats stats_;
 
@@ -92,13 +95,14 @@ class LbmSolver
         //- Build the padded grid and the link lists
         void setGrid();
         void setLinks();
+        void sortLinks();
 
         //- Boundary pass after an even step (fill) or odd step (fix)
         template<bool Fill>
         void boundaries();
 
         //- Run the kernel of the given parity
-        template<bool Odd>
+        template<bool Odd, bool Forced>
         void kernel();
 
 
@@ -142,6 +146,7 @@ public:
 
         virtual void step();
         virtual const kernelStats& stats() const { return stats_; }
+        virtual void setStatsInterval(const label n) { statsInterval_ = max(n, label(1)); }
         virtual const List<vector>& wallForces() const { return wallForces_; }
 
         virtual void snapshot();

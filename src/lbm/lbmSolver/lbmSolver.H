@@ -159,8 +159,12 @@ public:
             //- One stream-collide step with boundaries
             virtual void step() = 0;
 
-            //- Watched quantities of the last step
+            //- Watched quantities of the last step that measured them
+            //  (stats().step tells which)
             virtual const kernelStats& stats() const = 0;
+
+            //- Measure the watched quantities every n steps (default 1)
+            virtual void setStatsInterval(const label n) = 0;
 
             //- Force on each wall in the last step (momentum exchange,
             //  pressure relative to the reference density)
