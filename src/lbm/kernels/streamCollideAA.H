@@ -27,6 +27,16 @@ Description
     The kernel also returns mass, min/max density and max |u|^2 of the
     step for the watchdog (a NaN shows up in the mass).
 
+    With Solid, cells partially covered by particles take the partially
+    saturated cells collision of Noble & Torczynski (1998) with the
+    superposition solid operator of Galindo-Torres (2013):
+        f*_i = f_i - (1 - B) [TRT relaxation]_i + B Omega^s_i
+        Omega^s_i = [f_opp(i) - f^eq_opp(i)(rho, u)] - [f_i - f^eq_i(rho, u_s)]
+    where B is the cell's weighting of its solid fraction and u_s the local
+    solid velocity (both set by the coupling per step). The momentum that
+    Omega^s takes from the fluid, -sum_i B Omega^s_i c_i, is written as the
+    cell's force on the solid. Cells with B = 0 are plain fluid cells.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef streamCollideAA_H
@@ -84,6 +94,21 @@ struct relaxationRates
 };
 
 
+//- Per-cell solid coverage (partially saturated cells), padded indices
+template<class Real>
+struct solidFields
+{
+    //- Weighting B of the solid fraction, 0 in fluid cells
+    const Real* B;
+
+    //- Solid velocity components
+    const Real* u[3];
+
+    //- Force of the fluid on the solid in each covered cell (output)
+    Real* force[3];
+};
+
+
 //- Watched quantities of one step
 struct kernelStats
 {
@@ -100,14 +125,15 @@ struct kernelStats
 //  the Guo force density F (lattice units); Stats measures the watched
 //  quantities (a few percent of the step: the watchdog asks for them
 //  every few steps only).
-template<class L, class Real, bool Odd, bool Forced, bool Stats>
+template<class L, class Real, bool Odd, bool Forced, bool Stats, bool Solid = false>
 void streamCollideAA
 (
     Real* __restrict__ A,
     const latticeGrid& g,
     const relaxationRates<Real> rates,
     const Real F[3],
-    kernelStats& stats
+    kernelStats& stats,
+    const solidFields<Real>* solid = nullptr
 )
 {
     constexpr int Q = L::Q;
@@ -150,6 +176,14 @@ void streamCollideAA
 
             Real rowMass = 0;
 
+            const Real* __restrict__ sB = Solid ? solid->B + row : nullptr;
+            const Real* __restrict__ sux = Solid ? solid->u[0] + row : nullptr;
+            const Real* __restrict__ suy = Solid ? solid->u[1] + row : nullptr;
+            const Real* __restrict__ suz = Solid ? solid->u[2] + row : nullptr;
+            Real* __restrict__ sFx = Solid ? solid->force[0] + row : nullptr;
+            Real* __restrict__ sFy = Solid ? solid->force[1] + row : nullptr;
+            Real* __restrict__ sFz = Solid ? solid->force[2] + row : nullptr;
+
             #pragma omp simd reduction(+:rowMass) \
                 reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
             for (int x = 0; x < g.nx; ++x)
@@ -190,9 +224,35 @@ void streamCollideAA
                 const Real e0 = rho*(Real(1) - Real(1.5)*u2) - Real(1);
                 const Real uF = Forced ? Real(3)*(ux*Fx + uy*Fy + uz*Fz) : 0;
 
-                p[0][x] =
-                    Real(2)*cP*f0 + omP*Real(L::w[0])*e0
-                  - (Forced ? sP*Real(L::w[0])*uF : Real(0));
+                // Partially saturated cell: the fluid relaxes at (1 - B)
+                // of its rates, the solid operator takes weight B
+                const Real B = Solid ? sB[x] : Real(0);
+                const Real vx = Solid ? sux[x] : Real(0);
+                const Real vy = Solid ? suy[x] : Real(0);
+                const Real vz = Solid ? suz[x] : Real(0);
+                const Real e0s =
+                    Solid
+                  ? rho*(Real(1) - Real(1.5)*(vx*vx + vy*vy + vz*vz)) - Real(1)
+                  : Real(0);
+
+                const Real oP = Solid ? (Real(1) - B)*omP : omP;
+                const Real oM = Solid ? (Real(1) - B)*omM : omM;
+                const Real hP = Solid ? Real(0.5)*(Real(1) - oP) : cP;
+                const Real hM = Solid ? Real(0.5)*(Real(1) - oM) : cM;
+                const Real gP = Solid ? Real(1) - Real(0.5)*oP : sP;
+                const Real gM = Solid ? Real(1) - Real(0.5)*oM : sM;
+
+                Real f0Out =
+                    Real(2)*hP*f0 + oP*Real(L::w[0])*e0
+                  - (Forced ? gP*Real(L::w[0])*uF : Real(0));
+                if (Solid)
+                {
+                    f0Out += B*Real(L::w[0])*(e0s - e0);
+                }
+                p[0][x] = f0Out;
+
+                // Momentum the solid operator exchanges, sum_k c_k m_k
+                Real mx = 0, my = 0, mz = 0;
 
                 #pragma GCC unroll 16
                 for (int k = 1; k <= nP; ++k)
@@ -211,8 +271,8 @@ void streamCollideAA
                     const Real es = w*e0 + Real(0.5)*wr*cu*cu;
                     const Real ea = wr*cu;
 
-                    Real hs = cP*S[k] + omP*es;
-                    Real hd = cM*D[k] + omM*ea;
+                    Real hs = hP*S[k] + oP*es;
+                    Real hd = hM*D[k] + oM*ea;
 
                     if (Forced)
                     {
@@ -223,8 +283,28 @@ void streamCollideAA
                               + cTimes(L::c[i][1], Fy)
                               + cTimes(L::c[i][2], Fz)
                             );
-                        hs += sP*w*(cu*cF - uF);
-                        hd += sM*w*cF;
+                        hs += gP*w*(cu*cF - uF);
+                        hd += gM*w*cF;
+                    }
+
+                    if (Solid)
+                    {
+                        const Real cv =
+                            Real(3)
+                           *(
+                                cTimes(L::c[i][0], vx)
+                              + cTimes(L::c[i][1], vy)
+                              + cTimes(L::c[i][2], vz)
+                            );
+                        const Real ess = w*e0s + Real(0.5)*wr*cv*cv;
+                        const Real m = ea + wr*cv - D[k];
+
+                        hs += B*(ess - es);
+                        hd += B*m;
+
+                        mx += cTimes(L::c[i][0], m);
+                        my += cTimes(L::c[i][1], m);
+                        mz += cTimes(L::c[i][2], m);
                     }
 
                     // f*_i = hs + hd, f*_opp(i) = hs - hd
@@ -238,6 +318,14 @@ void streamCollideAA
                         p[i + 1][x] = hs + hd;
                         p[i][x] = hs - hd;
                     }
+                }
+
+                if (Solid && B > Real(0))
+                {
+                    // Fluid gains 2 B sum_k c_k m_k; the solid the opposite
+                    sFx[x] = Real(-2)*B*mx;
+                    sFy[x] = Real(-2)*B*my;
+                    sFz[x] = Real(-2)*B*mz;
                 }
 
                 if (Stats)

@@ -183,6 +183,12 @@ Foam::vector Foam::lbm::latticeUnits::toSIForce(const vector& f) const
 }
 
 
+Foam::scalar Foam::lbm::latticeUnits::forceUnit() const
+{
+    return rho_*sqr(dx_*dx_/dt_);
+}
+
+
 Foam::scalar Foam::lbm::latticeUnits::toSIDensity(const scalar r) const
 {
     return r*rho_;

@@ -135,6 +135,9 @@ public:
             //- Lattice force to N
             vector toSIForce(const vector& f) const;
 
+            //- The force unit rho dx^4/dt^2 (N)
+            scalar forceUnit() const;
+
             //- Lattice density to kg/m^3
             scalar toSIDensity(const scalar rhoLattice) const;
 

@@ -190,6 +190,7 @@ public:
 
         // Access
 
+            const IOdictionary& dict() const { return dict_; }
             const lbm::latticeUnits& units() const { return *units_; }
             const lbm::latticeDomain& domain() const { return *domain_; }
             const lbm::lbmSolver& solver() const { return *solver_; }

@@ -239,14 +239,32 @@ void Foam::lbm::LbmSolver<L, Real>::kernel()
     const Real F[3] = {Real(force_.x()), Real(force_.y()), Real(force_.z())};
 
     // Watched quantities of the state entering this step
-    if (nSteps_ % statsInterval_ == 0)
+    const bool measure = (nSteps_ % statsInterval_ == 0);
+    Real* f = f_.data();
+
+    if (solid_.size())
     {
-        streamCollideAA<L, Real, Odd, Forced, true>(f_.data(), grid_, r, F, stats_);
-        stats_.step = nSteps_;
+        const std::ptrdiff_t bs = grid_.blockSize;
+        const solidFields<Real> sf
+        {
+            solid_.data(),
+            {solid_.data() + bs, solid_.data() + 2*bs, solid_.data() + 3*bs},
+            {solidForce_.data(), solidForce_.data() + bs, solidForce_.data() + 2*bs}
+        };
+        measure
+      ? streamCollideAA<L, Real, Odd, Forced, true, true>(f, grid_, r, F, stats_, &sf)
+      : streamCollideAA<L, Real, Odd, Forced, false, true>(f, grid_, r, F, stats_, &sf);
     }
     else
     {
-        streamCollideAA<L, Real, Odd, Forced, false>(f_.data(), grid_, r, F, stats_);
+        measure
+      ? streamCollideAA<L, Real, Odd, Forced, true>(f, grid_, r, F, stats_)
+      : streamCollideAA<L, Real, Odd, Forced, false>(f, grid_, r, F, stats_);
+    }
+
+    if (measure)
+    {
+        stats_.step = nSteps_;
     }
 }
 
@@ -461,6 +479,17 @@ void Foam::lbm::LbmSolver<L, Real>::step()
         boundaries<false>();
     }
     ++nSteps_;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::enableSolid()
+{
+    if (!solid_.size())
+    {
+        solid_.resize(std::size_t(4)*grid_.blockSize);
+        solidForce_.resize(std::size_t(3)*grid_.blockSize);
+    }
 }
 
 

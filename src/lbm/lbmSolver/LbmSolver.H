@@ -60,6 +60,11 @@ class LbmSolver
         //- Snapshot of f_ for the watchdog
         alignedArray<Real> snapshot_;
 
+        //- Partially saturated cells (when a coupling enables them):
+        //  blocks B, u_x, u_y, u_z, and the force on the solid (3 blocks)
+        alignedArray<Real> solid_;
+        alignedArray<Real> solidForce_;
+
         //- Steps since initialisation, and of the snapshot
         label nSteps_;
         label snapshotSteps_;
@@ -157,9 +162,15 @@ public:
         virtual void read(Istream& is);
 
 
+        virtual void enableSolid();
+        virtual bool solidEnabled() const { return solid_.size() > 0; }
+        virtual void* solidData() { return solid_.data(); }
+        virtual const void* solidForceData() const { return solidForce_.data(); }
+        virtual const latticeGrid& grid() const { return grid_; }
+
+
         // Access for kernels of other modules (coupling, benchmarks)
 
-            const latticeGrid& grid() const { return grid_; }
             Real* data() { return f_.data(); }
             const Real* data() const { return f_.data(); }
 };

@@ -171,6 +171,28 @@ public:
             virtual const List<vector>& wallForces() const = 0;
 
 
+        // Partially saturated cells (for a particle coupling)
+
+            //- Allocate the per-cell solid fields; from then on every step
+            //  uses the partially saturated cells collision
+            virtual void enableSolid() = 0;
+
+            virtual bool solidEnabled() const = 0;
+
+            //- The solid fields, in the solver precision (Real = float for
+            //  single, double): 4 blocks of grid().blockSize values, B then
+            //  the solid velocity u_x, u_y, u_z (lattice units), indexed by
+            //  grid().index(x, y, z); all zero after enableSolid()
+            virtual void* solidData() = 0;
+
+            //- Force of the fluid on the solid in each covered cell during
+            //  the last step: 3 blocks (x, y, z), valid where B > 0
+            virtual const void* solidForceData() const = 0;
+
+            //- The padded grid of the populations and the solid fields
+            virtual const latticeGrid& grid() const = 0;
+
+
         // Snapshot (watchdog)
 
             //- Keep a copy of the current state

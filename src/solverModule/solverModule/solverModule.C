@@ -36,7 +36,8 @@ Foam::solverModule::solverModule
         )
     ),
     runTime_(runTime),
-    moduleDict_(moduleDict)
+    moduleDict_(moduleDict),
+    driver_()
 {}
 
 

@@ -78,6 +78,10 @@ protected:
         //- The module entry in controlDict (type, libs, options)
         const dictionary moduleDict_;
 
+        //- Name of the module that advances this one (a coupling), or
+        //  empty: the host then leaves evolve() to that module
+        word driver_;
+
 
 public:
 
@@ -165,6 +169,19 @@ public:
         //- Called once after the last step (summaries, files to close)
         virtual void end()
         {}
+
+        //- Hand the stepping of this module to another (a coupling that
+        //  orders the steps of the modules it couples)
+        void setDriver(const word& driverName)
+        {
+            driver_ = driverName;
+        }
+
+        //- The module that steps this one (empty: the host does)
+        const word& driver() const
+        {
+            return driver_;
+        }
 
 
         // regIOobject

@@ -303,7 +303,10 @@ void Foam::solverModuleList::evolve()
 
     for (solverModule& m : modules_)
     {
-        m.evolve();
+        if (m.driver().empty())
+        {
+            m.evolve();
+        }
     }
 }
 
