@@ -1,0 +1,377 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later (links OpenFOAM)
+-------------------------------------------------------------------------------
+Application
+    demBenchmark
+
+Group
+    grpBenchmarks
+
+Description
+    Speed of the particle module against LIGGGHTS on the dense dry shear
+    box of ../shared/reference/peers.md: spheres D uniform in [0.8, 1] x
+    1e-4 m, rho 1165, Hooke kn 1000 N/m, kt = 2/7 kn, mu 0.5, e = 0.7 (for
+    the Dmax pair, as one mass-scaled gamma_n, which both codes use),
+    dt = t_c/50 of the stiffest pair, gammadot 3000 1/s, periodic x/y,
+    plates in z, the top one sheared; a cubic box at phi = 0.55.
+
+    For each particle count: the same random packing (seed 1, linear shear
+    profile) is warmed up for warmup steps, then timed over steps steps,
+    repeats times; the median rate is printed as particle-steps per second:
+    \verbatim
+    particles <N> threads <n> lbmDemFoam <steps/s> LIGGGHTS <steps/s> ratio <r>
+    \endverbatim
+    lbmDemFoam is timed in this process (the module's step: integration,
+    neighbour list, contacts and walls, without the host's per-step
+    bookkeeping, which -host measures once with the lbmDemFoam binary).
+    LIGGGHTS runs the input that liggghtsInput writes (1 rank, or
+    'mpirun -np 2' for 2), from the same packing with the same warm-up; its
+    rate is from the "Loop time" of the timed run. The 1-minute load
+    average of the machine is printed with each line: another busy process
+    slows 2-thread and 2-rank runs a lot.
+
+Usage
+    \b demBenchmark [OPTION]
+
+    Options:
+      - \par -particles '(2000 20000)'
+      - \par -threads '(1 2)'
+      - \par -repeats 3
+      - \par -steps <n>     timed steps (default 2e7/N, at least 500)
+      - \par -warmup <n>    warm-up steps (default 2000)
+      - \par -skin <s>      neighbour skin in Dmax (default 0.1), both codes
+      - \par -noLiggghts    time lbmDemFoam only
+      - \par -host          also time the lbmDemFoam binary (host overhead)
+      - \par -yield         LIGGGHTS ranks yield when idle; with
+        OMP_WAIT_POLICY=passive in the environment, the fair choice on a
+        machine that other processes keep busy
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "demSolver.H"
+#include "randomPacking.H"
+#include "liggghtsInput.H"
+#include "particleFile.H"
+#include "IStringStream.H"
+#include "OStringStream.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+#include "mathematicalConstants.H"
+#include <chrono>
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <omp.h>
+
+using namespace Foam;
+
+namespace
+{
+
+const scalar Dmax = 1e-4, phi = 0.55, gammaDot = 3000;
+
+// e = 0.7 for a pair of Dmax spheres as one mass-scaled gamma_n (1/s)
+scalar gammaN()
+{
+    const scalar m = 1165*constant::mathematical::pi/6*pow3(Dmax);
+    const scalar l = std::log(0.7);
+    const scalar zeta = -l/std::sqrt(sqr(constant::mathematical::pi) + l*l);
+    return 2*zeta*std::sqrt(1000/(m/2));
+}
+
+
+std::string boxDict(const scalar L, const scalar skin)
+{
+    OStringStream os;
+    os.precision(12);
+    os  << "rho 1165; L (" << L << " " << L << " " << L << ");"
+        << " periodic (x y);"
+        << " walls { bottom { face zMin; } top { face zMax; U ("
+        << gammaDot*L << " 0 0); } }"
+        << " contactModel { type linear; kn 1000; kt " << 2000.0/7
+        << "; gammaN " << gammaN() << "; tangentialDamping 0; mu 0.5; }"
+        << " stepsPerContact 50; skin " << skin << ";";
+    return os.str();
+}
+
+
+dictionary dictFrom(const std::string& text)
+{
+    IStringStream is(text);
+    is.name() = "demBenchmark";
+    return dictionary(is);
+}
+
+
+scalar loadAverage()
+{
+    std::ifstream is("/proc/loadavg");
+    scalar l = -1;
+    is >> l;
+    return l;
+}
+
+
+scalar median(List<scalar> v)
+{
+    std::sort(v.begin(), v.end());
+    const label n = v.size();
+    return n ? (n % 2 ? v[n/2] : 0.5*(v[n/2 - 1] + v[n/2])) : 0;
+}
+
+
+// Rate of the timed LIGGGHTS run: the last "Loop time of T on P procs for
+// S steps with N atoms"
+scalar liggghtsRate(const fileName& dir, const label ranks, const bool yield)
+{
+    std::string cmd = "cd '" + dir + "' && ";
+    if (ranks > 1)
+    {
+        cmd += "mpirun --allow-run-as-root --oversubscribe -np "
+            + std::to_string(ranks) + " ";
+        if (yield)
+        {
+            cmd += "--mca mpi_yield_when_idle 1 ";
+        }
+    }
+    cmd += "liggghts -in in.lmp > log.liggghts 2>&1";
+    if (std::system(cmd.c_str()) != 0)
+    {
+        Warning
+            << "LIGGGHTS failed (" << cmd.c_str() << "), see "
+            << dir/"log.liggghts" << endl;
+        return -1;
+    }
+    std::ifstream is(dir/"log.liggghts");
+    std::string line;
+    scalar rate = -1;
+    while (std::getline(is, line))
+    {
+        double T;
+        long P, S, N;
+        if
+        (
+            std::sscanf
+            (
+                line.c_str(),
+                "Loop time of %lf on %ld procs for %ld steps with %ld atoms",
+                &T, &P, &S, &N
+            ) == 4
+         && T > 0
+        )
+        {
+            rate = scalar(S)*N/T;
+        }
+    }
+    return rate;
+}
+
+} // End anonymous namespace
+
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Times the particle module and LIGGGHTS on the dense dry shear box"
+    );
+    argList::noParallel();
+    argList::noBanner();
+    argList::addOption("particles", "list", "Particle counts (2000 20000)");
+    argList::addOption("threads", "list", "Thread counts (1 2)");
+    argList::addOption("repeats", "n", "Repeats per case (3)");
+    argList::addOption("steps", "n", "Timed steps (2e7/N, >= 500)");
+    argList::addOption("warmup", "n", "Warm-up steps (2000)");
+    argList::addOption("skin", "s", "Neighbour skin in Dmax (0.1)");
+    argList::addBoolOption("noLiggghts", "Time lbmDemFoam only");
+    argList::addBoolOption("host", "Also time the lbmDemFoam binary");
+    argList::addBoolOption
+    (
+        "yield",
+        "LIGGGHTS ranks yield when idle (mpi_yield_when_idle; use with"
+        " OMP_WAIT_POLICY=passive for lbmDemFoam) on a loaded machine"
+    );
+
+    argList args(argc, argv, false, false, false);
+
+    const labelList counts
+    (
+        args.getOrDefault<labelList>("particles", labelList({2000, 20000}))
+    );
+    const labelList threads
+    (
+        args.getOrDefault<labelList>("threads", labelList({1, 2}))
+    );
+    const label repeats = args.getOrDefault<label>("repeats", 3);
+    const label warmup = args.getOrDefault<label>("warmup", 2000);
+    const scalar skin = args.getOrDefault<scalar>("skin", 0.1);
+    const bool liggghts =
+        !args.found("noLiggghts") && std::system("command -v liggghts > /dev/null") == 0;
+
+    const int maxThreads = omp_get_max_threads();
+    char tmpl[] = "/tmp/demBenchmarkXXXXXX";
+    const fileName tmp(mkdtemp(tmpl));
+
+    Info<< "demBenchmark: dense dry shear, phi " << phi << ", gammadot "
+        << gammaDot << " 1/s, skin " << skin << " Dmax, " << repeats
+        << " repeats (median), warm-up " << warmup << " steps; "
+        << maxThreads << " hardware threads; OMP_WAIT_POLICY="
+        << (getEnv("OMP_WAIT_POLICY").size() ? getEnv("OMP_WAIT_POLICY") : "default")
+        << (args.found("yield") ? ", MPI ranks yield" : "")
+        << "; work in " << tmp << nl;
+    if (!liggghts)
+    {
+        Info<< "LIGGGHTS: not run" << nl;
+    }
+    Info<< endl;
+
+    for (const label N : counts)
+    {
+        // A cube holding about N spheres
+        const scalar L = std::cbrt
+        (
+            N*dem::randomPacking::meanVolume(Dmax, 0.8)/phi
+        );
+        const dictionary dict(dictFrom(boxDict(L, skin)));
+        dem::demSolver solver(dict);
+
+        dem::randomPacking::settings ps;
+        ps.Dmax = Dmax;
+        ps.phi = phi;
+        ps.seed = 1;
+        const auto pr = dem::randomPacking(solver.domain(), ps).generate(solver.cloud());
+        for (label i = 0; i < solver.cloud().size(); ++i)
+        {
+            solver.cloud().v[i] =
+                vector(gammaDot*solver.cloud().x[i].z(), 0, 0);
+        }
+        solver.initialise();
+        const label n = solver.cloud().size();
+        const label steps = args.getOrDefault<label>
+        (
+            "steps", max(label(500), label(2e7/n))
+        );
+
+        Info<< "particles " << n << " (box " << L/Dmax << " Dmax, phi "
+            << pr.phi << ", packing " << pr.seconds << " s), dt "
+            << solver.deltaT() << " s, timed " << steps << " steps" << endl;
+
+        // LIGGGHTS input from the unwarmed packing, warm-up in the script
+        const fileName ligDir(tmp/("N" + Foam::name(n)));
+        if (liggghts)
+        {
+            dem::liggghtsInput::settings ls;
+            ls.nSteps = steps;
+            ls.warmupSteps = warmup;
+            ls.timing = true;
+            ls.thermoInterval = steps;
+            dem::liggghtsInput(solver).write(ligDir, ls);
+        }
+
+        // The warmed-up state, restored before every timed run (warmed
+        // up on one thread: spinning threads crawl on a loaded machine)
+        omp_set_num_threads(1);
+        for (label k = 0; k < warmup; ++k)
+        {
+            solver.step(solver.deltaT());
+        }
+        Info<< "    after the warm-up: " << scalar(solver.neighbours().nPairs())/n
+            << " listed pairs and " << scalar(solver.nPairContacts())/n
+            << " contacts per particle, " << solver.neighbours().nBuilds()
+            << " list builds" << endl;
+        OStringStream ps0(IOstream::BINARY), cs0(IOstream::BINARY);
+        solver.writeParticles(ps0);
+        solver.writeContacts(cs0);
+
+        for (const label nt : threads)
+        {
+            List<scalar> ours, peer;
+            for (label r = 0; r < repeats; ++r)
+            {
+                omp_set_num_threads(nt);
+                {
+                    IStringStream pis(ps0.str(), IOstream::BINARY);
+                    IStringStream cis(cs0.str(), IOstream::BINARY);
+                    solver.readParticles(pis);
+                    solver.readContacts(cis);
+                }
+                const auto t0 = std::chrono::steady_clock::now();
+                for (label k = 0; k < steps; ++k)
+                {
+                    solver.step(solver.deltaT());
+                }
+                const scalar sec = std::chrono::duration<double>
+                (
+                    std::chrono::steady_clock::now() - t0
+                ).count();
+                ours.append(scalar(steps)*n/sec);
+
+                if (liggghts)
+                {
+                    peer.append(liggghtsRate(ligDir, nt, args.found("yield")));
+                }
+            }
+            omp_set_num_threads(maxThreads);
+
+            const scalar a = median(ours);
+            const scalar b = liggghts ? median(peer) : 0;
+            Info<< "particles " << n << " threads " << nt
+                << " lbmDemFoam " << a << " LIGGGHTS " << b
+                << " ratio " << (b > 0 ? a/b : 0)
+                << "    (load " << loadAverage() << "; lbmDemFoam " << ours
+                << ", LIGGGHTS " << peer << ")" << endl;
+        }
+
+        if (args.found("host") && N == counts.first())
+        {
+            // The whole application: a case with the same packing
+            const fileName c(tmp/("case" + Foam::name(n)));
+            mkDir(c/"system");
+            mkDir(c/"constant");
+            {
+                OFstream os(c/"constant/particlesProperties");
+                os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+                    << " object particlesProperties; }" << nl
+                    << boxDict(L, skin).c_str() << nl << "writeVTK no;" << nl;
+            }
+            {
+                OFstream os(c/"system/controlDict");
+                os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+                    << " object controlDict; }" << nl
+                    << "application lbmDemFoam; startFrom startTime;"
+                    << " startTime 0; stopAt endTime; endTime "
+                    << (warmup + steps + 0.5)*solver.deltaT() << ";"
+                    << " deltaT 1; writeControl timeStep; writeInterval "
+                    << 10*(warmup + steps) << "; reportInterval " << warmup
+                    << "; modules { particles { libs (DEM); } }" << nl;
+            }
+            // The unwarmed packing, as the application starts from it
+            dem::demSolver fresh(dict);
+            dem::randomPacking(fresh.domain(), ps).generate(fresh.cloud());
+            for (label i = 0; i < fresh.cloud().size(); ++i)
+            {
+                fresh.cloud().v[i] =
+                    vector(gammaDot*fresh.cloud().x[i].z(), 0, 0);
+            }
+            dem::particleFile::write(c/"0/particles/initial", fresh.cloud());
+            const std::string cmd =
+                "OMP_NUM_THREADS=1 lbmDemFoam -case '" + c
+              + "' > '" + c + "/log' 2>&1";
+            if (std::system(cmd.c_str()) == 0)
+            {
+                Info<< "host: see the progress lines of " << c/"log"
+                    << " (elapsed time after the warm-up)" << endl;
+            }
+        }
+        Info<< endl;
+    }
+
+    Info<< "End" << nl << endl;
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,351 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "demParticles.H"
+#include "particleFile.H"
+#include "inputChecks.H"
+#include "addToRunTimeSelectionTable.H"
+#include "OFstream.H"
+#include "IFstream.H"
+#include "IOmanip.H"
+#include <chrono>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(demParticles, 0);
+    addToRunTimeSelectionTable(solverModule, demParticles, dictionary);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::fileName Foam::demParticles::statePath() const
+{
+    return runTime_.timePath()/name()/"state";
+}
+
+
+Foam::fileName Foam::demParticles::contactsPath() const
+{
+    return runTime_.timePath()/name()/"contacts";
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demParticles::demParticles
+(
+    const word& name,
+    Time& runTime,
+    const dictionary& moduleDict
+)
+:
+    solverModule(name, runTime, moduleDict),
+    dict_
+    (
+        IOobject
+        (
+            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    solver_(dict_),
+    nSub_(1),
+    dtSub_(0),
+    wallForceMean_(solver_.domain().walls().size(), Zero),
+    overlapWarning_
+    (
+        inputChecks::getScalarOrDefault
+        (
+            dict_, "overlapWarning", 0.05, 0, 1, true,
+            "Overlap/D beyond which the log reports overlaps"
+        )
+    ),
+    maxOverlapInterval_(0),
+    maxOverlapRun_(0),
+    nOverlapSteps_(0),
+    firstOverlapTime_(-1),
+    writeVTK_(dict_.getOrDefault<bool>("writeVTK", true)),
+    vtk_(),
+    kernelSeconds_(0),
+    reportSteps_(0),
+    totalSeconds_(0),
+    totalSteps_(0)
+{
+    Info<< "Particles (DEM) from " << dict_.objectPath() << nl;
+
+    if (readState())
+    {
+        Info<< "    initial state: read " << statePath() << " (DEM step "
+            << solver_.nSteps() << ")" << nl;
+    }
+    else
+    {
+        const fileName path(runTime_.timePath()/name/"initial");
+        const dictionary fileDict
+        (
+            dem::particleFile::read(path, solver_.cloud())
+        );
+        solver_.checkWalls(fileDict);
+        solver_.initialise();
+        Info<< "    initial state: " << path << nl;
+    }
+
+    solver_.print(Info);
+    dtSub_ = solver_.deltaT();
+    maxOverlapRun_ = solver_.maxOverlap();
+    wallForceMean_ = solver_.wallForce();
+
+    Info<< "    overlaps beyond " << overlapWarning_
+        << " D are reported (overlapWarning)" << nl;
+
+    if (solver_.maxOverlap() > overlapWarning_)
+    {
+        WarningInFunction
+            << "The initial particles overlap by up to "
+            << solver_.maxOverlap() << " D (overlapWarning "
+            << overlapWarning_ << ")" << endl;
+    }
+
+    if (writeVTK_)
+    {
+        vtk_.reset
+        (
+            new dem::particleVtkWriter
+            (
+                runTime.path()/"VTK", name, runTime.value()
+            )
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demParticles::setDeltaT(const scalar deltaT)
+{
+    const scalar dt = solver_.deltaT();
+    nSub_ = max(label(1), label(std::ceil(deltaT/dt*(1 - 1e-12))));
+    dtSub_ = deltaT/nSub_;
+    if (nSub_ > 1)
+    {
+        Info<< "    " << name() << ": host step " << deltaT
+            << " s > DEM step " << dt << " s: " << nSub_
+            << " sub-steps of " << dtSub_ << " s" << nl;
+    }
+}
+
+
+void Foam::demParticles::evolve()
+{
+    const auto t0 = std::chrono::steady_clock::now();
+
+    forAll(wallForceMean_, wi)
+    {
+        wallForceMean_[wi] = Zero;
+    }
+
+    scalar stepMaxOverlap = 0;
+    for (label s = 0; s < nSub_; ++s)
+    {
+        solver_.step(dtSub_);
+        forAll(wallForceMean_, wi)
+        {
+            wallForceMean_[wi] += solver_.wallForce()[wi];
+        }
+        stepMaxOverlap = max(stepMaxOverlap, solver_.maxOverlap());
+    }
+    forAll(wallForceMean_, wi)
+    {
+        wallForceMean_[wi] /= nSub_;
+    }
+
+    maxOverlapInterval_ = max(maxOverlapInterval_, stepMaxOverlap);
+    maxOverlapRun_ = max(maxOverlapRun_, stepMaxOverlap);
+    if (stepMaxOverlap > overlapWarning_)
+    {
+        if (nOverlapSteps_ == 0)
+        {
+            firstOverlapTime_ = runTime_.value();
+            WarningInFunction
+                << "Overlap " << stepMaxOverlap << " D beyond overlapWarning "
+                << overlapWarning_ << " at t = " << runTime_.value()
+                << " s (DEM step " << solver_.nSteps() << ")." << nl
+                << "    Stiffer contacts (kn) or lower speeds keep overlaps"
+                << " small; later ones are counted in the progress lines"
+                << endl;
+        }
+        ++nOverlapSteps_;
+    }
+
+    const scalar sec = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+    kernelSeconds_ += sec;
+    reportSteps_ += nSub_;
+    totalSeconds_ += sec;
+    totalSteps_ += nSub_;
+}
+
+
+void Foam::demParticles::report(Ostream& os) const
+{
+    const label n = solver_.cloud().size();
+    const scalar rate =
+        kernelSeconds_ > 0 ? scalar(reportSteps_)*n/kernelSeconds_ : 0;
+
+    os  << "particle-steps/s " << setprecision(4) << rate
+        << ", contacts " << solver_.nPairContacts() << " + "
+        << solver_.nWallContacts() << " wall, Z "
+        << (n ? 2.0*solver_.nPairContacts()/n : 0)
+        << ", max overlap/D " << maxOverlapInterval_
+        << ", kinetic energy " << solver_.cloud().kineticEnergy() << " J"
+        << ", list builds " << solver_.neighbours().nBuilds()
+        << setprecision(6);
+
+    if (nOverlapSteps_)
+    {
+        os  << nl << "        overlap beyond " << overlapWarning_
+            << " D in " << nOverlapSteps_ << " steps since t = "
+            << firstOverlapTime_ << " s (largest " << maxOverlapRun_ << " D)";
+    }
+    forAll(wallForceMean_, wi)
+    {
+        os  << nl << "        wall " << solver_.domain().walls()[wi].name
+            << " contact stress "
+            << wallForceMean_[wi]/solver_.domain().wallArea(wi) << " Pa";
+    }
+
+    kernelSeconds_ = 0;
+    reportSteps_ = 0;
+    maxOverlapInterval_ = 0;
+}
+
+
+bool Foam::demParticles::readState()
+{
+    const fileName path(statePath());
+    if (!isFile(path))
+    {
+        return false;
+    }
+
+    {
+        IFstream is(path, IOstream::BINARY);
+        IOobject io("state", runTime_.timeName(), name(), runTime_);
+        if (!is.good() || !io.readHeader(is))
+        {
+            FatalIOErrorInFunction(is)
+                << "Cannot read " << path << exit(FatalIOError);
+        }
+        solver_.readParticles(is);
+    }
+
+    const fileName cpath(contactsPath());
+    IFstream is(cpath, IOstream::BINARY);
+    IOobject io("contacts", runTime_.timeName(), name(), runTime_);
+    if (!is.good() || !io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << "Cannot read the contact history " << cpath
+            << exit(FatalIOError);
+    }
+    solver_.readContacts(is);
+    wallForceMean_ = solver_.wallForce();
+
+    return true;
+}
+
+
+bool Foam::demParticles::writeState() const
+{
+    // Temporary files and rename: an interrupted write keeps a good state
+    auto writeFile = [&](const fileName& path, const word& cls, auto write)
+    {
+        mkDir(path.path());
+        const fileName tmp(path + ".tmp");
+        {
+            OFstream os(tmp, IOstream::BINARY);
+            IOobject io(path.name(), runTime_.timeName(), name(), runTime_);
+            io.writeHeader(os, cls);
+            write(os);
+            if (!os.good())
+            {
+                FatalErrorInFunction
+                    << "Cannot write " << tmp << exit(FatalError);
+            }
+        }
+        Foam::mv(tmp, path);
+    };
+
+    writeFile
+    (
+        statePath(), "demParticleState",
+        [&](Ostream& os) { solver_.writeParticles(os); }
+    );
+    writeFile
+    (
+        contactsPath(), "demContacts",
+        [&](Ostream& os) { solver_.writeContacts(os); }
+    );
+
+    if (vtk_)
+    {
+        const dem::particleCloud& c = solver_.cloud();
+        const label n = c.size();
+        const scalarField D(2*c.radius);
+        scalarField id(n);
+        forAll(id, i)
+        {
+            id[i] = c.id[i];
+        }
+        auto vec = [](const vectorField& f)
+        {
+            return reinterpret_cast<const double*>(f.cdata());
+        };
+        vtk_->write
+        (
+            runTime_.timeName(),
+            runTime_.value(),
+            n,
+            vec(c.x),
+            {
+                {"diameter", 1, D.cdata()},
+                {"velocity", 3, vec(c.v)},
+                {"omega", 3, vec(c.omega)},
+                {"force", 3, vec(c.f)},
+                {"id", 1, id.cdata()}
+            }
+        );
+    }
+
+    return true;
+}
+
+
+void Foam::demParticles::end()
+{
+    Info<< "Particles: " << totalSteps_ << " DEM steps";
+    if (totalSeconds_ > 0)
+    {
+        Info<< ", " << scalar(totalSteps_)*solver_.cloud().size()/totalSeconds_
+            << " particle-steps/s (module time " << totalSeconds_ << " s)";
+    }
+    Info<< ", largest overlap " << maxOverlapRun_ << " D" << nl;
+    if (nOverlapSteps_)
+    {
+        Info<< "    overlap beyond overlapWarning " << overlapWarning_
+            << " D in " << nOverlapSteps_ << " steps" << nl;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,243 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::demParticles
+
+Description
+    The discrete-element particle module (type \c particles, library
+    libDEM): frictional, polydisperse solid spheres in a box that is
+    periodic in some directions and bounded by flat, possibly moving walls
+    (plates) in the others; contacts by a run-time selected contact model;
+    neighbour search by a Verlet list with a skin built on linked cells;
+    velocity-Verlet integration of translation and rotation.
+
+    Input is in SI units (constant/particlesProperties). The time step comes
+    from the contact time t_c of the stiffest contact (the shortest over the
+    lightest and heaviest particle pairs and each wall): dt = t_c/
+    stepsPerContact (default 50), or deltaT if given, which is refused above
+    t_c/10. The module gives its step as an upper bound: a host step larger
+    than it (the fixed lattice step of a coupled case) is sub-cycled, and
+    external forces (externalForce(), e.g. hydrodynamic) are held over the
+    sub-steps.
+
+    Integration (velocity Verlet, second order; LAMMPS nve/sphere; see
+    dem::demSolver): the contact forces see the half-step velocities; the
+    external forces enter both half kicks with their current value, so a
+    force held over a host step gives exactly the impulse F_ext dt.
+
+    During the run the largest overlap is watched: overlaps beyond
+    overlapWarning D (default 0.05: 5 % of the smaller diameter, where the
+    small-deformation contact laws stop being meaningful) are reported in
+    the log with the time when first seen.
+
+    Output at write times: <time>/particles/state (particles) and
+    <time>/particles/contacts (neighbour list and contact history), exact
+    binary: a run split by a restart (startFrom latestTime) ends bitwise
+    identical to the unsplit run with the same number of threads. And
+    VTK/particles_<time>.vtp with VTK/particles.vtp.series for ParaView.
+
+    The initial particles are read from <startTime>/particles/initial
+    (see particleFile; written by createParticles) when the start time has
+    no state.
+
+Usage
+    In system/controlDict:
+    \verbatim
+    modules
+    {
+        particles
+        {
+            libs    (DEM);
+        }
+    }
+    \endverbatim
+
+    constant/particlesProperties:
+    \verbatim
+    rho         1165;               // particle density (kg/m^3)
+
+    L           (1e-3 1e-3 1e-3);   // box (m)
+    periodic    (x y);
+    walls
+    {
+        bottom  { face zMin; }
+        top     { face zMax; U (3 0 0); contact { mu 0.5; } }
+    }
+
+    gravity     (0 0 0);            // m/s^2
+
+    contactModel
+    {
+        type            linear;     // linear | hertzMindlin
+        kn              1000;
+        restitution     0.7;
+        mu              0.5;
+    }
+
+    stepsPerContact 50;             // dt = t_c/50 (or deltaT 2e-8;)
+    skin            0.1;            // neighbour skin / Dmax
+    sortInterval    10;             // list builds between particle sorts
+    overlapWarning  0.05;           // report overlaps beyond 5 % of D
+    writeVTK        yes;
+    \endverbatim
+
+    \table
+        Property       | Description                        | Required | Default
+        rho            | particle density (kg/m^3)          | yes |
+        L              | box size (m)                       | yes |
+        periodic       | periodic directions                | no  | ()
+        walls          | plates on the other faces          | no  | {}
+        gravity        | body acceleration (m/s^2)          | no  | (0 0 0)
+        contactModel   | the contact model and parameters   | yes |
+        stepsPerContact| t_c/dt, >= 10                      | no  | 50
+        deltaT         | time step (s), <= t_c/10           | no  |
+        skin           | Verlet skin in units of Dmax       | no  | 0.1
+        sortInterval   | list builds between sorts (0 never)| no  | 10
+        overlapWarning | overlap/D reported                 | no  | 0.05
+        writeVTK       | VTK poly data at write times       | no  | yes
+    \endtable
+
+SourceFiles
+    demParticles.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demParticles_H
+#define demParticles_H
+
+#include "solverModule.H"
+#include "IOdictionary.H"
+#include "demSolver.H"
+#include "particleVtkWriter.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class demParticles Declaration
+\*---------------------------------------------------------------------------*/
+
+class demParticles
+:
+    public solverModule
+{
+    // Private Data
+
+        //- constant/particlesProperties
+        IOdictionary dict_;
+
+        //- The physics
+        dem::demSolver solver_;
+
+        //- Sub-steps per host step and their size
+        label nSub_;
+        scalar dtSub_;
+
+        //- Force of the particles on each wall, mean over the sub-steps
+        //  of the last host step (N)
+        List<vector> wallForceMean_;
+
+        //- Overlap/D reported, and what was seen
+        scalar overlapWarning_;
+        mutable scalar maxOverlapInterval_;
+        scalar maxOverlapRun_;
+        label nOverlapSteps_;
+        scalar firstOverlapTime_;
+
+        // Output
+        bool writeVTK_;
+        mutable autoPtr<dem::particleVtkWriter> vtk_;
+
+        // Timing since the last report, and in all
+        mutable scalar kernelSeconds_;
+        mutable label reportSteps_;
+        scalar totalSeconds_;
+        label totalSteps_;
+
+
+    // Private Member Functions
+
+        fileName statePath() const;
+        fileName contactsPath() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("particles");
+
+
+    // Constructors
+
+        demParticles
+        (
+            const word& name,
+            Time& runTime,
+            const dictionary& moduleDict
+        );
+
+
+    //- Destructor
+    virtual ~demParticles() = default;
+
+
+    // Member Functions
+
+        // Access (for function objects and the coupling)
+
+            //- The physics: particles, walls, contact model, neighbours
+            const dem::demSolver& solver() const { return solver_; }
+
+            const dem::demDomain& domain() const { return solver_.domain(); }
+
+            //- The particles (SoA arrays; the order changes at sorts,
+            //  ids do not)
+            const dem::particleCloud& cloud() const { return solver_.cloud(); }
+
+            //- External force and torque per particle (N, N m), applied
+            //  at every step and held over sub-steps until changed
+            vectorField& externalForce() { return solver_.externalForce(); }
+            vectorField& externalTorque()
+            {
+                return solver_.externalTorque();
+            }
+
+            //- Sub-steps per host step and their size (s)
+            label nSubCycles() const { return nSub_; }
+            scalar subDeltaT() const { return dtSub_; }
+
+            //- Force of the particles on a wall (N), mean over the
+            //  sub-steps of the last host step
+            const vector& wallForce(const label wallI) const
+            {
+                return wallForceMean_[wallI];
+            }
+
+            //- Largest overlap/D of the run so far
+            scalar maxOverlapRun() const { return maxOverlapRun_; }
+
+
+        // solverModule
+
+            virtual scalar deltaT() const { return solver_.deltaT(); }
+            virtual bool fixedDeltaT() const { return false; }
+            virtual void setDeltaT(const scalar deltaT);
+            virtual void evolve();
+            virtual void report(Ostream& os) const;
+            virtual bool readState();
+            virtual bool writeState() const;
+            virtual void end();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,225 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::dem::demSolver
+
+Description
+    The discrete-element physics without any case or Time: box and walls,
+    contact model, particles, neighbour list, forces and the
+    velocity-Verlet step. The module demParticles wraps it with the case
+    I/O; tests and benchmarks drive it directly.
+
+    Integration (velocity Verlet, second order; as LAMMPS nve/sphere):
+    \verbatim
+        v += dt/2 (F + F_ext)/m,  omega += dt/2 (T + T_ext)/I,  x += dt v
+        rebuild the list if some particle moved more than skin/2
+        F, T = contacts(x, v, omega) + m g                (history += v_t dt)
+        v += dt/2 (F + F_ext)/m,  omega += dt/2 (T + T_ext)/I
+    \endverbatim
+    The contact forces see the velocities of the half step. The external
+    force and torque (the coupling hook) enter both half kicks with their
+    current value: a force held over a step (or over the sub-steps of a
+    host step) gives exactly the impulse F_ext dt, which keeps the momentum
+    exchange with the fluid exact. The stored force f (and the VTK 'force')
+    is contacts plus gravity, without the external part. The time step
+    comes from the contact time t_c of the stiffest contact: the shortest
+    over the pairs of the lightest and the heaviest particles and of these
+    with each wall.
+
+SourceFiles
+    demSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demSolver_H
+#define demSolver_H
+
+#include "demDomain.H"
+#include "particleCloud.H"
+#include "neighbourList.H"
+#include "contactModel.H"
+#include "labelPair.H"
+#include "DynamicList.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+namespace dem
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class demSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class demSolver
+{
+    // Private Data
+
+        //- The particle dictionary (parameters)
+        const dictionary& dict_;
+
+        scalar rho_;
+        autoPtr<demDomain> domain_;
+        autoPtr<contactModel> model_;
+        vector gravity_;
+        particleCloud cloud_;
+        autoPtr<neighbourList> list_;
+
+        //- Skin in units of Dmax, builds between sorts
+        scalar skinD_;
+        label sortInterval_;
+
+        //- Contact time of the stiffest contact, its kind, the time step
+        scalar tc_;
+        word stiffest_;
+        scalar dt_;
+
+        //- DEM steps since the start of the simulation
+        label nSteps_;
+
+        //- Tangential displacement of each wall since the start (m)
+        List<vector> wallDisplacement_;
+
+        // Wall arrays for the kernel
+        labelList wallAxis_;
+        scalarList wallPos_;
+        scalarList wallSign_;
+        List<vector> wallU_;
+
+        //- Force of the particles on each wall, last step (N)
+        List<vector> wallForce_;
+
+        //- External forces or torques may be non-zero (off: not read)
+        bool external_;
+
+        // Statistics of the last force evaluation
+        label nPairContacts_;
+        label nWallContacts_;
+        scalar maxOverlap_;
+
+
+    // Private Member Functions
+
+        //- Shortest contact time; sets tc_, stiffest_ and dt_
+        void setTimeStep();
+
+        //- Make the neighbour list for the current particles
+        void makeList();
+
+        //- external_ from the current external forces and torques
+        void checkExternal();
+
+
+public:
+
+    // Constructors
+
+        //- Read the parameters (not the particles) from the dictionary,
+        //  which must outlive the solver
+        explicit demSolver(const dictionary& dict);
+
+
+    // Member Functions
+
+        // Set-up
+
+            //- The particles to fill before initialise(). Non-const access
+            //  may set external forces, so they are read from then on
+            particleCloud& cloud()
+            {
+                external_ = true;
+                return cloud_;
+            }
+
+            //- External force and torque per particle (the coupling hook)
+            vectorField& externalForce()
+            {
+                external_ = true;
+                return cloud_.fExt;
+            }
+            vectorField& externalTorque()
+            {
+                external_ = true;
+                return cloud_.torqueExt;
+            }
+
+            //- Refuse particles overlapping a wall by more than 1e-3 D
+            //  (fileDict: the particle file, for the message)
+            void checkWalls(const dictionary& fileDict) const;
+
+            //- Masses, list, time step and the forces of the initial state
+            //  (no history increment)
+            void initialise();
+
+
+        // Evolution
+
+            //- One velocity-Verlet step of size dt
+            void step(const scalar dt);
+
+            //- After particles were changed from outside (positions,
+            //  velocities): rebuild the list and recompute the forces,
+            //  without a history increment
+            void refresh();
+
+
+        // Access
+
+            const dictionary& dict() const { return dict_; }
+            scalar rho() const { return rho_; }
+            const demDomain& domain() const { return *domain_; }
+            const contactModel& model() const { return *model_; }
+            const particleCloud& cloud() const { return cloud_; }
+            const neighbourList& neighbours() const { return *list_; }
+
+            scalar contactTime() const { return tc_; }
+            const word& stiffestContact() const { return stiffest_; }
+            scalar deltaT() const { return dt_; }
+            label nSteps() const { return nSteps_; }
+
+            const List<vector>& wallForce() const { return wallForce_; }
+            const List<vector>& wallDisplacement() const
+            {
+                return wallDisplacement_;
+            }
+
+            label nPairContacts() const { return nPairContacts_; }
+            label nWallContacts() const { return nWallContacts_; }
+            scalar maxOverlap() const { return maxOverlap_; }
+
+            //- Solid fraction of the box
+            scalar solidFraction() const;
+
+            //- The touching particle pairs (overlap > 0, periodic images
+            //  included) and the number of wall contacts of each particle
+            void contacts
+            (
+                DynamicList<labelPair>& pairs,
+                labelList& wallContacts
+            ) const;
+
+            //- Describe the set-up
+            void print(Ostream& os) const;
+
+
+        // Restart state (exact binary)
+
+            void writeParticles(Ostream& os) const;
+            void writeContacts(Ostream& os) const;
+
+            //- Read the particles (sizes from the stream)
+            void readParticles(Istream& is);
+
+            //- Read the contacts; then the solver is ready to step
+            void readContacts(Istream& is);
+};
+
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

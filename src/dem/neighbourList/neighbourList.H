@@ -1,0 +1,186 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::dem::neighbourList
+
+Description
+    Verlet half neighbour list with a skin, built by linked cells, and the
+    contact history that lives on it.
+
+    A pair of spheres is listed once, in the row of one of them, when
+    |x_i - x_j| < r_i + r_j + skin (minimum image across periodic
+    directions); the cells are searched with a half stencil. The list stays
+    valid until
+    a particle has moved more than skin/2 from where it was at the build;
+    the integrator measures that and asks for a rebuild.
+
+    Storage is compressed rows (CSR): the neighbours of i are
+    nbr[offsets[i] .. offsets[i+1]), and the tangential history of that pair
+    is history[k] at the same index k, so the hot loop reads it without any
+    map. At a rebuild the history of touching pairs moves to the new list by
+    scanning the short old rows of the pair (no tree map either). Walls keep
+    one history vector per particle and wall.
+
+    Every sortInterval builds the particles are reordered by cell (linked
+    cell order), so that neighbours are close in memory; indices change
+    then, ids do not.
+
+    The list also partitions the particles between threads (contiguous
+    index ranges of about equal pair counts): each thread applies the
+    forces of its pairs to the particles of its range directly and keeps
+    those for particles of other ranges, which their threads add in thread
+    order, so the results are deterministic for a given number of threads.
+
+SourceFiles
+    neighbourList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef neighbourList_H
+#define neighbourList_H
+
+#include "particleCloud.H"
+#include "demDomain.H"
+#include "Istream.H"
+#include "Ostream.H"
+#include <vector>
+
+namespace Foam
+{
+namespace dem
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class neighbourList Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Threads for n particles: at most omp_get_max_threads(), at least
+//  minParticlesPerThread particles each (small clouds run serially: a
+//  barrier costs more than their work, and far more on a loaded machine)
+int nThreadsFor(const label n);
+
+//- Particles per thread below which fewer threads are used
+constexpr label minParticlesPerThread = 500;
+
+
+class neighbourList
+{
+    // Private Data
+
+        //- Skin distance (m)
+        scalar skin_;
+
+        //- Builds between particle sorts (0: never sort)
+        label sortInterval_;
+
+        //- Row offsets (size N + 1) and neighbour indices
+        std::vector<label> offsets_;
+        std::vector<label> nbr_;
+
+        //- Tangential history per listed pair
+        std::vector<vector> history_;
+
+        //- Tangential history per wall and particle
+        List<vectorField> wallHistory_;
+
+        //- Positions at the last build
+        vectorField x0_;
+
+        //- Number of builds so far
+        label nBuilds_;
+
+        //- Thread ranges [start[t], start[t+1]) of particle indices
+        mutable labelList threadStart_;
+
+
+        // Work arrays of a build (shared by the threads that build)
+
+            labelList cellOf_;
+            labelList cellStart_;
+            labelList cellList_;
+            labelList oldIndex_;
+            std::vector<label> oldOffsets_;
+            std::vector<label> oldNbr_;
+            std::vector<vector> oldHistory_;
+            std::vector<std::vector<label>> rowBuffer_;
+            std::vector<label> rowLength_;
+            int nc_[3];
+            bool half_;
+
+
+    // Private Member Functions
+
+        //- Compute threadStart_ for the current thread count
+        void partition() const;
+
+
+public:
+
+    // Constructors
+
+        neighbourList(const scalar skin, const label sortInterval);
+
+
+    // Member Functions
+
+        scalar skin() const { return skin_; }
+
+        label nBuilds() const { return nBuilds_; }
+
+        label nPairs() const { return label(nbr_.size()); }
+
+        //- Size the wall histories (before the first build)
+        void setSizes(const label nParticles, const label nWalls);
+
+        //- Rebuild the list (sorting the cloud every sortInterval builds).
+        //  Called by all threads of a parallel region it builds in
+        //  parallel (orphaned work-sharing); outside one, serially. The
+        //  result does not depend on the number of threads.
+        void build(particleCloud& cloud, const demDomain& domain);
+
+        //- Largest displacement squared since the last build
+        //  (minimum image in periodic directions)
+        scalar maxDisplacementSqr
+        (
+            const particleCloud& cloud,
+            const demDomain& domain
+        ) const;
+
+        //- Reference positions of the last build
+        const vectorField& x0() const { return x0_; }
+
+
+        // Raw access for the kernels
+
+            const label* offsets() const { return offsets_.data(); }
+            const label* nbr() const { return nbr_.data(); }
+            vector* history() { return history_.data(); }
+            const vector* history() const { return history_.data(); }
+            vectorField& wallHistory(const label wallI)
+            {
+                return wallHistory_[wallI];
+            }
+            const vectorField& wallHistory(const label wallI) const
+            {
+                return wallHistory_[wallI];
+            }
+
+            //- Thread ranges for the current number of threads
+            const labelList& threadStart() const;
+
+
+        // I/O (exact binary restart)
+
+            void write(Ostream& os) const;
+            void read(Istream& is, const label nParticles);
+};
+
+
+} // End namespace dem
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
