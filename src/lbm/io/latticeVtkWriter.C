@@ -12,10 +12,6 @@
 #include <vtkFieldData.h>
 #include <vtkXMLImageDataWriter.h>
 
-#include <fstream>
-#include <sstream>
-#include <iomanip>
-#include <regex>
 #include <sys/stat.h>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -29,60 +25,15 @@ Foam::lbm::latticeVtkWriter::latticeVtkWriter
 :
     dir_(dir),
     name_(name),
-    series_()
-{
-    // Keep the entries of an earlier run up to the restart time
-    std::ifstream is(seriesFile());
-    const std::regex entry
-    (
-        R"rx("name"\s*:\s*"([^"]+)"\s*,\s*"time"\s*:\s*([-+0-9.eE]+))rx"
-    );
-    std::string line;
-    while (std::getline(is, line))
-    {
-        std::smatch m;
-        if (std::regex_search(line, m, entry))
-        {
-            const double t = std::stod(m[2]);
-            if (t <= startTime*(1 + 1e-12))
-            {
-                series_.emplace_back(m[1], t);
-            }
-        }
-    }
-}
+    series_(dir + "/" + name + ".vti.series", startTime)
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 std::string Foam::lbm::latticeVtkWriter::seriesFile() const
 {
-    return dir_ + "/" + name_ + ".vti.series";
-}
-
-
-bool Foam::lbm::latticeVtkWriter::writeSeries() const
-{
-    const std::string file = seriesFile();
-    const std::string tmp = file + ".tmp";
-    {
-        std::ofstream os(tmp);
-        os  << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-        for (std::size_t i = 0; i < series_.size(); ++i)
-        {
-            os  << "    { \"name\" : \"" << series_[i].first
-                << "\", \"time\" : " << std::setprecision(12)
-                << series_[i].second << " }"
-                << (i + 1 < series_.size() ? "," : "") << "\n";
-        }
-        os  << "  ]\n}\n";
-        if (!os.good())
-        {
-            return false;
-        }
-    }
-    // Replace atomically: a crash never leaves a half-written series
-    return std::rename(tmp.c_str(), file.c_str()) == 0;
+    return series_.file();
 }
 
 
@@ -136,13 +87,7 @@ std::string Foam::lbm::latticeVtkWriter::write
         return std::string();
     }
 
-    // Replace an entry of the same time (rewrite after restart)
-    for (auto it = series_.begin(); it != series_.end(); )
-    {
-        it = (it->first == fileName ? series_.erase(it) : it + 1);
-    }
-    series_.emplace_back(fileName, time);
-    writeSeries();
+    series_.add(fileName, time);
 
     return dir_ + "/" + fileName;
 }

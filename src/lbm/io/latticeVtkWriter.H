@@ -22,9 +22,9 @@ SourceFiles
 #ifndef latticeVtkWriter_H
 #define latticeVtkWriter_H
 
+#include "vtkSeriesFile.H"
 #include <string>
 #include <vector>
-#include <utility>
 
 namespace Foam
 {
@@ -56,12 +56,8 @@ private:
     //- Base name of the files
     std::string name_;
 
-    //- Files written so far (file name, time)
-    std::vector<std::pair<std::string, double>> series_;
-
-
-    //- Rewrite the series file
-    bool writeSeries() const;
+    //- The ParaView series file
+    vtkSeriesFile series_;
 
 
 public:

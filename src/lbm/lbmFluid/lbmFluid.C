@@ -145,6 +145,52 @@ void Foam::lbmFluid::watchdogFail(const word& reason)
 }
 
 
+void Foam::lbmFluid::initialiseCouette()
+{
+    // The gap: the direction with walls on both faces
+    label dir = -1;
+    for (label d = 0; d < 3; ++d)
+    {
+        if (domain_->faceWall(2*d) >= 0 && domain_->faceWall(2*d + 1) >= 0)
+        {
+            dir = d;
+        }
+    }
+    if (dir < 0)
+    {
+        inputChecks::fatal
+        (
+            dict_, "initialFlow",
+            "initialFlow couette needs walls on both faces of one direction"
+        );
+    }
+
+    // Linear between the two walls, which sit half a cell outside
+    const vector U0 = domain_->walls()[domain_->faceWall(2*dir)].U;
+    const vector U1 = domain_->walls()[domain_->faceWall(2*dir + 1)].U;
+    const labelVector& n = domain_->n();
+    vectorField u(domain_->nCells());
+    label c = 0;
+    for (label z = 0; z < n.z(); ++z)
+    {
+        for (label y = 0; y < n.y(); ++y)
+        {
+            for (label x = 0; x < n.x(); ++x)
+            {
+                const label k = (dir == 0 ? x : dir == 1 ? y : z);
+                const scalar s = (k + 0.5)/n[dir];
+                u[c++] = units_->toLatticeVelocity((1 - s)*U0 + s*U1);
+            }
+        }
+    }
+    solver_->initialise(scalarField(u.size(), 1), u);
+
+    Info<< "    initial state: rest density, linear (Couette) velocity from "
+        << U0 << " to " << U1 << " m/s across "
+        << lbm::latticeDomain::directionNames[dir] << nl;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::lbmFluid::lbmFluid
@@ -231,10 +277,21 @@ Foam::lbmFluid::lbmFluid
 
     if (!readState())
     {
-        const vector U0(dict_.getOrDefault<vector>("initialU", Zero));
-        solver_->initialise(1, units_->toLatticeVelocity(U0));
-        Info<< "    initial state: rest density, U = " << U0 << " m/s"
-            << nl;
+        const word flow = inputChecks::getChoice
+        (
+            dict_, "initialFlow", {"uniform", "couette"}, "uniform"
+        );
+        if (flow == "couette")
+        {
+            initialiseCouette();
+        }
+        else
+        {
+            const vector U0(dict_.getOrDefault<vector>("initialU", Zero));
+            solver_->initialise(1, units_->toLatticeVelocity(U0));
+            Info<< "    initial state: rest density, U = " << U0 << " m/s"
+                << nl;
+        }
     }
     else
     {

@@ -46,6 +46,7 @@ Usage
     }
 
     acceleration    (0 0 0);    // body force per unit mass (m/s^2)
+    initialFlow     uniform;    // uniform (initialU) or couette
     initialU        (0 0 0);    // initial velocity (m/s)
 
     watchdog
@@ -71,6 +72,8 @@ Usage
         periodic   | periodic directions                 | no  | ()
         walls      | named walls on the other faces      | no  | {}
         acceleration | uniform body force (m/s^2)        | no  | (0 0 0)
+        initialFlow| uniform, or couette: linear between the
+                     walls of the gap                    | no  | uniform
         initialU   | uniform initial velocity (m/s)      | no  | (0 0 0)
         watchdog   | runtime checks                      | no  |
         writeVTK   | VTK image data at write times       | no  | yes
@@ -164,6 +167,9 @@ class lbmFluid
 
         //- Check the current state cell by cell (snapshots, start)
         bool stateIsGood(labelVector& badCell) const;
+
+        //- Equilibrium with the linear profile between two walls
+        void initialiseCouette();
 
 
 public:

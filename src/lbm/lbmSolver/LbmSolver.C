@@ -5,6 +5,7 @@
 
 #include "LbmSolver.H"
 #include "error.H"
+#include "binaryState.H"
 #include <cmath>
 #include <type_traits>
 #include <algorithm>
@@ -521,59 +522,21 @@ void Foam::lbm::LbmSolver<L, Real>::write(Ostream& os) const
     os.writeEntry("precision", precision());
     os.writeEntry("cells", domain_.n());
     os.writeEntry("nSteps", nSteps_);
-    os.writeEntry("blockSize", label(grid_.blockSize));
     os.writeEntry("wallForces", wallForces_);
-
-    os.writeKeyword("populations");
-    os.write
-    (
-        reinterpret_cast<const char*>(f_.data()),
-        std::streamsize(f_.size()*sizeof(Real))
-    );
-    os  << token::END_STATEMENT << nl;
+    binaryState::writeBlock(os, "populations", f_.data(), f_.size());
 }
 
 
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
 {
-    auto expect = [&](const char* key)
-    {
-        word k;
-        is >> k;
-        if (k != key)
-        {
-            FatalIOErrorInFunction(is)
-                << "Expected entry '" << key << "', found '" << k << "'"
-                << exit(FatalIOError);
-        }
-    };
-    auto endStatement = [&]()
-    {
-        token t(is);
-        if (!t.isPunctuation() || t.pToken() != token::END_STATEMENT)
-        {
-            FatalIOErrorInFunction(is)
-                << "Expected ';', found " << t.info() << exit(FatalIOError);
-        }
-    };
+    const word lattice(binaryState::readEntry<word>(is, "lattice"));
+    const word prec(binaryState::readEntry<word>(is, "precision"));
+    const labelVector cells(binaryState::readEntry<labelVector>(is, "cells"));
+    const label steps = binaryState::readEntry<label>(is, "nSteps");
+    wallForces_ = binaryState::readEntry<List<vector>>(is, "wallForces");
 
-    word lattice, prec;
-    labelVector cells;
-    label steps, blockSize;
-
-    expect("lattice");   is >> lattice;   endStatement();
-    expect("precision"); is >> prec;      endStatement();
-    expect("cells");     is >> cells;     endStatement();
-    expect("nSteps");    is >> steps;     endStatement();
-    expect("blockSize"); is >> blockSize; endStatement();
-    expect("wallForces"); is >> wallForces_; endStatement();
-
-    if
-    (
-        lattice != L::name || prec != precision() || cells != domain_.n()
-     || blockSize != label(grid_.blockSize)
-    )
+    if (lattice != L::name || prec != precision() || cells != domain_.n())
     {
         FatalIOErrorInFunction(is)
             << "The saved state is for lattice " << lattice << ", precision "
@@ -583,20 +546,7 @@ void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
             << " from the start time" << exit(FatalIOError);
     }
 
-    expect("populations");
-    is.read
-    (
-        reinterpret_cast<char*>(f_.data()),
-        std::streamsize(f_.size()*sizeof(Real))
-    );
-    endStatement();
-
-    if (!is.good())
-    {
-        FatalIOErrorInFunction(is)
-            << "Truncated or unreadable population data"
-            << exit(FatalIOError);
-    }
+    binaryState::readBlock(is, "populations", f_.data(), f_.size());
 
     nSteps_ = steps;
     snapshotSteps_ = -1;

@@ -1,0 +1,459 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "lbmDemCoupling.H"
+#include "inputChecks.H"
+#include "IOmanip.H"
+#include "addToRunTimeSelectionTable.H"
+#include <chrono>
+#include <vector>
+#include <cmath>
+#include <algorithm>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(lbmDemCoupling, 0);
+    addToRunTimeSelectionTable(solverModule, lbmDemCoupling, dictionary);
+}
+
+
+namespace
+{
+
+double now()
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class ModuleType>
+ModuleType& Foam::lbmDemCoupling::lookupModule
+(
+    const word& key,
+    const word& deflt
+)
+{
+    const word moduleName(dict_.getOrDefault<word>(key, deflt));
+    if (!runTime_.foundObject<ModuleType>(moduleName))
+    {
+        inputChecks::fatal
+        (
+            dict_, key,
+            "The coupling needs the " + key + " module '" + moduleName
+          + "' (type " + ModuleType::typeName + "), listed before the"
+            " coupling in the modules of system/controlDict.\n"
+            "    Modules of that type constructed: "
+          + inputChecks::listText(runTime_.sortedNames<ModuleType>())
+        );
+    }
+    return runTime_.lookupObjectRef<ModuleType>(moduleName);
+}
+
+
+void Foam::lbmDemCoupling::checkConsistency() const
+{
+    const lbm::latticeDomain& fd = fluid_.domain();
+    const dem::demDomain& pd = particles_.domain();
+    const scalar dx = fluid_.units().dx();
+
+    OStringStream os;
+    const vector Lf = dx*vector(fd.n());
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (mag(Lf[d] - pd.L()[d]) > 1e-9*Lf[d])
+        {
+            os  << "    box: fluid L = " << Lf << " m, particles L = "
+                << pd.L() << " m" << nl;
+            break;
+        }
+    }
+    if (fd.periodic() != pd.periodic())
+    {
+        os  << "    periodic directions differ: fluid " << fd.periodic()
+            << ", particles " << pd.periodic() << nl;
+    }
+    for (label face = 0; face < 6; ++face)
+    {
+        const label fw = fd.faceWall(face);
+        label pw = -1;
+        forAll(pd.walls(), wi)
+        {
+            if (pd.walls()[wi].face == face)
+            {
+                pw = wi;
+            }
+        }
+        if ((fw < 0) != (pw < 0))
+        {
+            os  << "    face " << lbm::latticeDomain::faceNames[face]
+                << " is a wall for the " << (fw < 0 ? "particles" : "fluid")
+                << " only" << nl;
+        }
+        else if
+        (
+            fw >= 0
+         && mag(fd.walls()[fw].U - pd.walls()[pw].U)
+          > 1e-12*(1 + mag(fd.walls()[fw].U))
+        )
+        {
+            os  << "    wall on " << lbm::latticeDomain::faceNames[face]
+                << " moves at " << fd.walls()[fw].U << " m/s (fluid) and "
+                << pd.walls()[pw].U << " m/s (particles)" << nl;
+        }
+    }
+
+    if (!os.str().empty())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The fluid (constant/" << fluid_.name() << "Properties) and"
+            << " the particles (constant/" << particles_.name()
+            << "Properties) must share the box and its walls:" << nl
+            << os.str().c_str() << exit(FatalIOError);
+    }
+}
+
+
+Foam::scalar Foam::lbmDemCoupling::maxOverlap() const
+{
+    const dem::particleCloud& c = particles_.cloud();
+    const label n = c.size();
+    if (n < 2)
+    {
+        return 0;
+    }
+    const vector& L = particles_.domain().L();
+    const FixedList<bool, 3>& periodic = particles_.domain().periodic();
+    const scalar Rmax = max(c.radius);
+
+    int nc[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        nc[d] = max(1, int(L[d]/(2*Rmax)));
+    }
+    auto cellIndex = [&](const vector& p, int ci[3])
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            ci[d] = min(nc[d] - 1, max(0, int(p[d]/L[d]*nc[d])));
+        }
+        return ci[0] + nc[0]*(ci[1] + nc[1]*ci[2]);
+    };
+    std::vector<label> head(nc[0]*nc[1]*nc[2], -1), next(n, -1);
+    for (label i = 0; i < n; ++i)
+    {
+        int ci[3];
+        const label k = cellIndex(c.x[i], ci);
+        next[i] = head[k];
+        head[k] = i;
+    }
+
+    scalar worst = 0;
+    std::vector<label> around;
+    for (label i = 0; i < n; ++i)
+    {
+        int ci[3];
+        cellIndex(c.x[i], ci);
+        around.clear();
+        for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+        for (int e = -1; e <= 1; ++e)
+        {
+            int cc[3] = {ci[0] + a, ci[1] + b, ci[2] + e};
+            bool skip = false;
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (cc[d] < 0 || cc[d] >= nc[d])
+                {
+                    skip = skip || !periodic[d];
+                    cc[d] = (cc[d] + nc[d]) % nc[d];
+                }
+            }
+            if (!skip)
+            {
+                around.push_back(cc[0] + nc[0]*(cc[1] + nc[1]*cc[2]));
+            }
+        }
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+        for (const label k : around)
+        {
+            for (label j = head[k]; j >= 0; j = next[j])
+            {
+                if (j <= i)
+                {
+                    continue;
+                }
+                vector r = c.x[j] - c.x[i];
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (periodic[d])
+                    {
+                        r[d] -= L[d]*std::round(r[d]/L[d]);
+                    }
+                }
+                const scalar overlap = c.radius[i] + c.radius[j] - mag(r);
+                worst = max
+                (
+                    worst,
+                    overlap/(2*min(c.radius[i], c.radius[j]))
+                );
+            }
+        }
+    }
+    return worst;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::lbmDemCoupling::lbmDemCoupling
+(
+    const word& name,
+    Time& runTime,
+    const dictionary& moduleDict
+)
+:
+    solverModule(name, runTime, moduleDict),
+    dict_
+    (
+        IOobject
+        (
+            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    fluid_(lookupModule<lbmFluid>("fluid", "fluid")),
+    particles_(lookupModule<demParticles>("particles", "particles")),
+    force_(),
+    torque_(),
+    fixedParticles_(false),
+    imprinted_(false),
+    lubricationWallForce_(fluid_.domain().walls().size(), Zero),
+    seconds_{0, 0, 0, 0},
+    reportSteps_(0)
+{
+    checkConsistency();
+
+    const lbm::latticeUnits& u = fluid_.units();
+    const scalar dx = u.dx();
+    const scalar tau = u.tau();
+
+    // Resolution of the smallest particle
+    const scalar minCells = inputChecks::getScalarOrDefault
+    (
+        dict_, "minCellsPerDiameter", 4, 1, GREAT
+    );
+    const dem::particleCloud& c = particles_.cloud();
+    if (c.size())
+    {
+        const scalar Dmin = 2*min(c.radius);
+        if (Dmin/dx < minCells)
+        {
+            OStringStream os;
+            os  << "The smallest particle (D = " << Dmin << " m) spans "
+                << Dmin/dx << " cells of dx = " << dx << " m, below "
+                << "minCellsPerDiameter " << minCells << "." << nl
+                << "    Refine the fluid lattice: dx <= " << Dmin/minCells
+                << " m (the drag error of partially saturated cells grows"
+                << " quickly below 4 cells per diameter)";
+            inputChecks::fatal(fluid_.dict(), "dx", os.str());
+        }
+    }
+
+    // Relaxation time: the hydrodynamic radius shrinks with tau
+    const scalar tauMax = 1.5;
+    if (tau > tauMax)
+    {
+        OStringStream os;
+        os  << "tau = " << tau << " is above " << tauMax << ", the largest"
+            << " relaxation time accepted with particles (the drag of"
+            << " partially saturated cells falls with tau: -5 % at 1.5,"
+            << " -10 % at 3, 16 cells per diameter)." << nl
+            << "    A value that works: tau 1 (deltaT = "
+            << u.deltaTForTau(1.0) << " s)";
+        inputChecks::fatal(fluid_.dict(), u.stepKey(), os.str());
+    }
+
+    // Overlapping particles at start
+    const scalar maxOverlapAllowed = inputChecks::getScalarOrDefault
+    (
+        dict_, "maxOverlap", 1e-3, 0, 1
+    );
+    const scalar overlap = maxOverlap();
+    if (overlap > maxOverlapAllowed)
+    {
+        OStringStream os;
+        os  << "Particles overlap at the start by up to " << overlap
+            << " of the smaller diameter, above maxOverlap "
+            << maxOverlapAllowed << "." << nl
+            << "    Regenerate the packing (createParticles) or relax it"
+            << " with the particles module alone first";
+        inputChecks::fatal(dict_, "maxOverlap", os.str());
+    }
+
+    fraction_ = coupling::solidFractionModel::New(dict_);
+
+    const word weightingName = inputChecks::getChoice
+    (
+        dict_, "weighting", {"NobleTorczynski", "fraction"}, "NobleTorczynski"
+    );
+    imprint_.reset
+    (
+        new coupling::particleImprint
+        (
+            fluid_.solver(),
+            *fraction_,
+            weightingName == "fraction"
+          ? coupling::particleImprint::weighting::fraction
+          : coupling::particleImprint::weighting::NobleTorczynski,
+            tau
+        )
+    );
+
+    lubrication_ = coupling::lubricationModel::New
+    (
+        dict_, u.nu()*u.rho(), dx
+    );
+
+    fixedParticles_ =
+        inputChecks::getChoice
+        (
+            dict_, "particleMotion", {"free", "fixed"}, "free"
+        ) == "fixed";
+
+    // This module orders the steps of the two it couples
+    fluid_.setDriver(name);
+    particles_.setDriver(name);
+
+    Info<< "Coupling (partially saturated cells) of " << fluid_.name()
+        << " and " << particles_.name() << nl
+        << "    solid fraction " << dict_.getOrDefault<word>("solidFraction", "exact")
+        << ", weighting " << weightingName << nl
+        << "    " << c.size() << " particles, D/dx in ["
+        << (c.size() ? 2*min(c.radius)/dx : 0) << ", "
+        << (c.size() ? 2*max(c.radius)/dx : 0) << "]" << nl
+        << "    DEM sub-steps per lattice step: " << particles_.nSubCycles()
+        << " (" << particles_.subDeltaT() << " s)" << nl;
+    if (fixedParticles_)
+    {
+        Info<< "    particles fixed: positions and velocities as read" << nl;
+    }
+    if (lubrication_)
+    {
+        lubrication_->print(Info);
+    }
+    else
+    {
+        Info<< "    lubrication off" << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::lbmDemCoupling::evolve()
+{
+    const lbm::latticeUnits& u = fluid_.units();
+    const scalar dx = u.dx();
+    const scalar dt = u.dt();
+    const dem::particleCloud& c = particles_.cloud();
+
+    // 1. Imprint the particles of time t (lattice units); fixed particles
+    //    keep the imprint of the first step
+    double t0 = now();
+    if (!fixedParticles_ || !imprinted_)
+    {
+        imprint_->imprint
+        (
+            c.x/dx,
+            c.radius/dx,
+            c.v*(dt/dx),
+            c.omega*dt
+        );
+        imprinted_ = true;
+    }
+
+    // 2. One fluid step with partially saturated cells
+    double t1 = now();
+    fluid_.evolve();
+
+    // 3. Hydrodynamic force and torque (SI), lubrication
+    double t2 = now();
+    imprint_->forces(force_, torque_);
+    force_ *= u.forceUnit();
+    torque_ *= u.forceUnit()*dx;
+
+    if (lubrication_)
+    {
+        List<coupling::lubricationModel::wall> walls(fluid_.domain().walls().size());
+        forAll(walls, wi)
+        {
+            walls[wi] = {fluid_.domain().walls()[wi].face, fluid_.domain().walls()[wi].U};
+        }
+        lubricationWallForce_ = Zero;
+        lubrication_->addForces
+        (
+            c.x, c.radius, c.v, c.omega,
+            particles_.domain().L(), particles_.domain().periodic(), walls,
+            force_, torque_, lubricationWallForce_
+        );
+    }
+
+    particles_.externalForce() = force_;
+    particles_.externalTorque() = torque_;
+
+    // 4. The DEM sub-steps of this lattice step
+    double t3 = now();
+    if (!fixedParticles_)
+    {
+        particles_.evolve();
+    }
+    double t4 = now();
+
+    seconds_[0] += t1 - t0;
+    seconds_[1] += t2 - t1;
+    seconds_[2] += t3 - t2;
+    seconds_[3] += t4 - t3;
+    ++reportSteps_;
+}
+
+
+void Foam::lbmDemCoupling::report(Ostream& os) const
+{
+    const scalar total = seconds_[0] + seconds_[1] + seconds_[2] + seconds_[3];
+    const lbm::latticeDomain& d = fluid_.domain();
+
+    os  << "covered cells " << imprint_->nCovered()
+        << ", solid fraction " << imprint_->solidVolume()/d.nCells();
+    if (total > 0)
+    {
+        os  << ", time: imprint " << setprecision(3)
+            << 100*seconds_[0]/total << "%, fluid "
+            << 100*seconds_[1]/total << "%, forces "
+            << 100*seconds_[2]/total << "%, particles "
+            << 100*seconds_[3]/total << "%" << setprecision(6);
+    }
+
+    for (scalar& s : seconds_)
+    {
+        s = 0;
+    }
+    reportSteps_ = 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,205 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::lbmDemCoupling
+
+Description
+    Resolved coupling of the lattice-Boltzmann fluid and the DEM particles
+    (module type \c coupling, library libLBMDEM) by partially saturated
+    cells (Noble & Torczynski 1998, as used by Galindo-Torres 2013).
+
+    The coupling steps both modules, in this order, once per lattice step:
+    \verbatim
+        imprint the spheres on the lattice (solid fraction, weighting B,
+            solid velocity v + omega x r, periodic images)
+        fluid: one stream-collide step, partially saturated cells
+        hydrodynamic force and torque of each sphere, summed over its cells
+            (+ lubrication below the resolved gap, if selected)
+        particles: the DEM sub-steps of one lattice step, contacts at every
+            sub-step, hydrodynamic forces held
+    \endverbatim
+    The fluid plates (moving bounce-back) and the DEM plates must be the
+    same walls: box, periodicity, faces and velocities are checked to agree.
+
+    Refused before the first step: particles smaller than
+    minCellsPerDiameter cells (default 4: the partially saturated cells drag
+    error grows quickly below), a relaxation time above 1.5 (the hydrodynamic
+    radius of partially saturated cells shrinks with tau: drag -5 % at 1.5,
+    -10 % at 3 for 16 cells per diameter), overlapping particles at start.
+
+Usage
+    system/controlDict:
+    \verbatim
+    modules
+    {
+        fluid       { libs (LBM); }
+        particles   { libs (DEM); }
+        coupling    { libs (LBMDEM); }      // after the two it couples
+    }
+    \endverbatim
+
+    constant/couplingProperties:
+    \verbatim
+    fluid               fluid;          // module names
+    particles           particles;
+    solidFraction       exact;          // exact | subSampled | edgeLength
+    subSampledCoeffs    { n 4; }
+    weighting           NobleTorczynski;    // or fraction (B = gamma)
+    minCellsPerDiameter 4;
+    lubrication         none;           // or { type NguyenLadd; ... }
+    particleMotion      free;           // or fixed
+    \endverbatim
+
+    \table
+        Property      | Description                          | Required | Default
+        fluid         | name of the fluid module             | no  | fluid
+        particles     | name of the particle module          | no  | particles
+        solidFraction | covered-fraction method              | no  | exact
+        weighting     | B(gamma): NobleTorczynski or fraction| no  | NobleTorczynski
+        minCellsPerDiameter | smallest D/dx accepted         | no  | 4
+        maxOverlap    | overlap/D accepted at start          | no  | 1e-3
+        lubrication   | lubrication correction               | no  | none
+        particleMotion| free, or fixed: particles keep the positions and
+                        velocities read (the fluid sees them move, they do
+                        not; for drag and torque on prescribed spheres)
+                                                               | no  | free
+    \endtable
+
+SourceFiles
+    lbmDemCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef lbmDemCoupling_H
+#define lbmDemCoupling_H
+
+#include "solverModule.H"
+#include "IOdictionary.H"
+#include "lbmFluid.H"
+#include "demParticles.H"
+#include "particleImprint.H"
+#include "lubricationModel.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class lbmDemCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class lbmDemCoupling
+:
+    public solverModule
+{
+    // Private Data
+
+        //- constant/couplingProperties
+        IOdictionary dict_;
+
+        //- The coupled modules
+        lbmFluid& fluid_;
+        demParticles& particles_;
+
+        //- Covered-fraction method and the imprint
+        autoPtr<coupling::solidFractionModel> fraction_;
+        autoPtr<coupling::particleImprint> imprint_;
+
+        //- Lubrication (null: off)
+        autoPtr<coupling::lubricationModel> lubrication_;
+
+        //- Hydrodynamic force and torque of the last step (SI), in the
+        //  particle order of that step
+        vectorField force_;
+        vectorField torque_;
+
+        //- Particles move (free) or stay as read (fixed: prescribed
+        //  velocities, for drag and torque validation)
+        bool fixedParticles_;
+
+        //- The imprint has been made (once is enough for fixed particles)
+        bool imprinted_;
+
+        //- Lubrication force on each fluid wall in the last step (N)
+        List<vector> lubricationWallForce_;
+
+        //- Timing since the last report (s): imprint, fluid, forces, DEM
+        mutable scalar seconds_[4];
+        mutable label reportSteps_;
+
+
+    // Private Member Functions
+
+        //- Lookup a module by the name in couplingProperties
+        template<class ModuleType>
+        ModuleType& lookupModule(const word& key, const word& deflt);
+
+        //- Check that the fluid and particle boxes and walls agree
+        void checkConsistency() const;
+
+        //- Largest overlap/D between particles (linked cells)
+        scalar maxOverlap() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("coupling");
+
+
+    // Constructors
+
+        lbmDemCoupling
+        (
+            const word& name,
+            Time& runTime,
+            const dictionary& moduleDict
+        );
+
+
+    //- Destructor
+    virtual ~lbmDemCoupling() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            const lbmFluid& fluid() const { return fluid_; }
+            const demParticles& particles() const { return particles_; }
+            const coupling::particleImprint& imprint() const { return *imprint_; }
+
+            //- Hydrodynamic force and torque on each particle (N, N m) in
+            //  the last step, in the particle order of that step
+            const vectorField& hydrodynamicForce() const { return force_; }
+            const vectorField& hydrodynamicTorque() const { return torque_; }
+
+            //- Lubrication force on a wall of the fluid in the last step
+            const vector& lubricationWallForce(const label wallI) const
+            {
+                return lubricationWallForce_[wallI];
+            }
+
+            bool lubrication() const { return lubrication_.valid(); }
+
+            bool fixedParticles() const { return fixedParticles_; }
+
+
+        // solverModule
+
+            virtual scalar deltaT() const { return GREAT; }
+            virtual void evolve();
+            virtual void report(Ostream& os) const;
+            virtual bool readState() { return false; }
+            virtual bool writeState() const { return true; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "hydrodynamicForces.H"
+#include "lbmDemCoupling.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(hydrodynamicForces, 0);
+    addToRunTimeSelectionTable(functionObject, hydrodynamicForces, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::lbmDemCoupling&
+Foam::functionObjects::hydrodynamicForces::coupling() const
+{
+    if (!time_.foundObject<lbmDemCoupling>(moduleName_))
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << " needs the coupling module '"
+            << moduleName_ << "', which the case does not run." << nl
+            << "    Coupling modules: "
+            << time_.sortedNames<lbmDemCoupling>() << exit(FatalError);
+    }
+    return time_.lookupObject<lbmDemCoupling>(moduleName_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::hydrodynamicForces::hydrodynamicForces
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    writeFile(runTime, name, name, dict),
+    moduleName_("coupling"),
+    force_(Zero), torque_(Zero), U_(Zero), v_(Zero), omega_(Zero), x_(Zero)
+{
+    read(dict);
+    OFstream& os = file();
+    writeHeader(os, "Hydrodynamic forces of module " + moduleName_);
+    writeCommented(os, "Time");
+    for (const char* c :
+    {
+        "Fx", "Fy", "Fz", "Tx", "Ty", "Tz", "Ux", "Uy", "Uz",
+        "vx", "vy", "vz", "wx", "wy", "wz", "x", "y", "z"
+    })
+    {
+        writeTabbed(os, c);
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::functionObjects::hydrodynamicForces::superficialVelocity
+(
+    const lbmDemCoupling& c
+)
+{
+    const lbmFluid& f = c.fluid();
+    scalarField rho;
+    vectorField U;
+    f.fields(rho, U);
+
+    const labelVector& n = f.domain().n();
+    const lbm::latticeGrid& g = f.solver().grid();
+    vector sum(Zero);
+    label cell = 0;
+    for (label z = 0; z < n.z(); ++z)
+    {
+        for (label y = 0; y < n.y(); ++y)
+        {
+            for (label x = 0; x < n.x(); ++x)
+            {
+                const scalar gamma =
+                    min(c.imprint().gammaSum(g.index(x, y, z)), 1.0);
+                sum += (1 - gamma)*U[cell];
+                ++cell;
+            }
+        }
+    }
+    return sum/f.domain().nCells();
+}
+
+
+bool Foam::functionObjects::hydrodynamicForces::read(const dictionary& dict)
+{
+    timeFunctionObject::read(dict);
+    writeFile::read(dict);
+    moduleName_ = dict.getOrDefault<word>("module", "coupling");
+    coupling();
+    return true;
+}
+
+
+bool Foam::functionObjects::hydrodynamicForces::execute()
+{
+    const lbmDemCoupling& c = coupling();
+    force_ = sum(c.hydrodynamicForce());
+    torque_ = sum(c.hydrodynamicTorque());
+    U_ = superficialVelocity(c);
+
+    const dem::particleCloud& cloud = c.particles().cloud();
+    const label n = max(cloud.size(), label(1));
+    v_ = sum(cloud.v)/n;
+    omega_ = sum(cloud.omega)/n;
+    x_ = sum(cloud.x)/n;
+    return true;
+}
+
+
+bool Foam::functionObjects::hydrodynamicForces::write()
+{
+    OFstream& os = file();
+    writeCurrentTime(os);
+    for (const vector* v : {&force_, &torque_, &U_, &v_, &omega_, &x_})
+    {
+        os  << tab << v->x() << tab << v->y() << tab << v->z();
+    }
+    os  << endl;
+
+    if (log)
+    {
+        Info<< type() << " " << name() << ": force " << force_
+            << " N, torque " << torque_ << " N m, superficial U " << U_
+            << " m/s" << nl << endl;
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

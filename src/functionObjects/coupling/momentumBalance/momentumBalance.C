@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "momentumBalance.H"
+#include "lbmDemCoupling.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(momentumBalance, 0);
+    addToRunTimeSelectionTable(functionObject, momentumBalance, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::lbmDemCoupling&
+Foam::functionObjects::momentumBalance::coupling() const
+{
+    if (!time_.foundObject<lbmDemCoupling>(moduleName_))
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << " needs the coupling module '"
+            << moduleName_ << "', which the case does not run."
+            << exit(FatalError);
+    }
+    return time_.lookupObject<lbmDemCoupling>(moduleName_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::momentumBalance::momentumBalance
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    writeFile(runTime, name, name, dict),
+    moduleName_("coupling"),
+    fluid_(Zero),
+    particles_(Zero)
+{
+    read(dict);
+    OFstream& os = file();
+    writeHeader(os, "Momentum (kg m/s) of module " + moduleName_);
+    writeCommented(os, "Time");
+    for (const char* c :
+    {
+        "fluid_x", "fluid_y", "fluid_z", "particles_x", "particles_y",
+        "particles_z", "total_x", "total_y", "total_z"
+    })
+    {
+        writeTabbed(os, c);
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::momentumBalance::read(const dictionary& dict)
+{
+    timeFunctionObject::read(dict);
+    writeFile::read(dict);
+    moduleName_ = dict.getOrDefault<word>("module", "coupling");
+    coupling();
+    return true;
+}
+
+
+bool Foam::functionObjects::momentumBalance::execute()
+{
+    const lbmDemCoupling& c = coupling();
+
+    scalarField rho;
+    vectorField U;
+    c.fluid().fields(rho, U);
+    const scalar dV = pow3(c.fluid().units().dx());
+    fluid_ = Zero;
+    forAll(rho, i)
+    {
+        fluid_ += rho[i]*U[i];
+    }
+    fluid_ *= dV;
+
+    const dem::particleCloud& cloud = c.particles().cloud();
+    particles_ = Zero;
+    forAll(cloud.v, i)
+    {
+        particles_ += cloud.mass[i]*cloud.v[i];
+    }
+    return true;
+}
+
+
+bool Foam::functionObjects::momentumBalance::write()
+{
+    OFstream& os = file();
+    writeCurrentTime(os);
+    const vector total = fluid_ + particles_;
+    for (const vector& v : {fluid_, particles_, total})
+    {
+        os  << tab << v.x() << tab << v.y() << tab << v.z();
+    }
+    os  << endl;
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::momentumBalance
+
+Group
+    grpLbmDemFunctionObjects
+
+Description
+    Linear momentum of the fluid (sum of rho u dx^3 over the lattice, the
+    fluid inside partially saturated cells included), of the particles
+    (sum of m v) and their sum. In a periodic box without walls or body
+    force the sum is conserved: the coupling moves momentum between the
+    two, it does not make any.
+
+    Output: postProcessing/<name>/<startTime>/<name>.dat with columns
+    \verbatim
+    # Time  fluid_x fluid_y fluid_z  particles_x .. _z  total_x .. _z (kg m/s)
+    \endverbatim
+
+Usage
+    \verbatim
+    momentum
+    {
+        type            momentumBalance;
+        libs            (couplingFunctionObjects);
+        writeControl    timeStep;
+        writeInterval   10;
+    }
+    \endverbatim
+
+    \table
+        Property      | Description                     | Required | Default
+        type          | momentumBalance                 | yes |
+        libs          | (couplingFunctionObjects)       | yes |
+        module        | the coupling module             | no  | coupling
+        writePrecision| digits in the .dat file         | no  | 6
+    \endtable
+
+SourceFiles
+    momentumBalance.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_momentumBalance_H
+#define functionObjects_momentumBalance_H
+
+#include "timeFunctionObject.H"
+#include "writeFile.H"
+#include "vector.H"
+
+namespace Foam
+{
+
+class lbmDemCoupling;
+
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class momentumBalance Declaration
+\*---------------------------------------------------------------------------*/
+
+class momentumBalance
+:
+    public timeFunctionObject,
+    public writeFile
+{
+    // Private Data
+
+        word moduleName_;
+        vector fluid_, particles_;
+
+
+    // Private Member Functions
+
+        const lbmDemCoupling& coupling() const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("momentumBalance");
+
+
+    // Constructors
+
+        momentumBalance
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~momentumBalance() = default;
+
+
+    // Member Functions
+
+        virtual bool read(const dictionary& dict);
+        virtual bool execute();
+        virtual bool write();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "suspensionStress.H"
+#include "lbmDemCoupling.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(suspensionStress, 0);
+    addToRunTimeSelectionTable(functionObject, suspensionStress, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::lbmDemCoupling& Foam::functionObjects::suspensionStress::coupling() const
+{
+    if (!time_.foundObject<lbmDemCoupling>(moduleName_))
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << " needs the coupling module '"
+            << moduleName_ << "', which the case does not run."
+            << exit(FatalError);
+    }
+    return time_.lookupObject<lbmDemCoupling>(moduleName_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::suspensionStress::suspensionStress
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    timeFunctionObject(name, runTime),
+    writeFile(runTime, name, name, dict),
+    moduleName_("coupling"),
+    walls_(-1),
+    gapDir_(-1),
+    gammaDot_(0), etaR_(0), muE_(0), Iv_(0)
+{
+    read(dict);
+
+    const lbm::latticeDomain& d = coupling().fluid().domain();
+    OFstream& os = file();
+    writeHeader(os, "Plate stresses (Pa) of module " + moduleName_);
+    writeHeader
+    (
+        os,
+        "tau: traction along the relative plate motion, resisting it > 0;"
+        " P: normal stress, pushing on the plate > 0"
+    );
+    writeCommented(os, "Time");
+    for (const label wi : walls_)
+    {
+        const word& w = d.walls()[wi].name;
+        for (const char* part : {"tauFluid", "tauContact", "tauLub", "tau",
+            "PFluid", "PContact", "PLub", "P"})
+        {
+            writeTabbed(os, w + "_" + part);
+        }
+    }
+    for (const char* c : {"gammaDot", "eta_r", "mu_e", "I_v"})
+    {
+        writeTabbed(os, c);
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::suspensionStress::read(const dictionary& dict)
+{
+    timeFunctionObject::read(dict);
+    writeFile::read(dict);
+    moduleName_ = dict.getOrDefault<word>("module", "coupling");
+
+    const lbm::latticeDomain& d = coupling().fluid().domain();
+    for (label dir = 0; dir < 3; ++dir)
+    {
+        if (d.faceWall(2*dir) >= 0 && d.faceWall(2*dir + 1) >= 0)
+        {
+            gapDir_ = dir;
+            walls_[0] = d.faceWall(2*dir);
+            walls_[1] = d.faceWall(2*dir + 1);
+        }
+    }
+    if (gapDir_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "suspensionStress needs plates: walls on both faces of one"
+            << " direction of the fluid box" << exit(FatalIOError);
+    }
+    return true;
+}
+
+
+bool Foam::functionObjects::suspensionStress::execute()
+{
+    const lbmDemCoupling& c = coupling();
+    const lbmFluid& fluid = c.fluid();
+    const demParticles& particles = c.particles();
+    const lbm::latticeDomain& d = fluid.domain();
+
+    const vector Urel = d.walls()[walls_[1]].U - d.walls()[walls_[0]].U;
+    const scalar H = fluid.units().dx()*d.n()[gapDir_];
+    const vector e = mag(Urel) > VSMALL ? Urel/mag(Urel) : vector(1, 0, 0);
+
+    for (label k = 0; k < 2; ++k)
+    {
+        const label wi = walls_[k];
+        const label face = d.walls()[wi].face;
+        const scalar A = fluid.wallArea(wi);
+        vector n(Zero);
+        n[gapDir_] = (face % 2 ? 1 : -1);
+
+        // The DEM wall on the same face
+        label pw = -1;
+        forAll(particles.domain().walls(), j)
+        {
+            if (particles.domain().walls()[j].face == face)
+            {
+                pw = j;
+            }
+        }
+
+        const vector forces[3] =
+        {
+            fluid.wallForce(wi),
+            pw >= 0 ? particles.wallForce(pw) : vector::zero,
+            c.lubricationWallForce(wi)
+        };
+
+        // The top plate (moving +e relative to the bottom) is resisted by
+        // a force along -e; the bottom plate by one along +e
+        const scalar sign = (k == 1 ? -1 : 1);
+        parts& p = plates_[k];
+        p.tau[3] = 0;
+        p.P[3] = 0;
+        for (label part = 0; part < 3; ++part)
+        {
+            p.tau[part] = sign*(forces[part] & e)/A;
+            p.P[part] = (forces[part] & n)/A;
+            p.tau[3] += p.tau[part];
+            p.P[3] += p.P[part];
+        }
+    }
+
+    const scalar mu = fluid.units().nu()*fluid.units().rho();
+    const scalar tau = 0.5*(plates_[0].tau[3] + plates_[1].tau[3]);
+    const scalar Pp =
+        0.5
+       *(
+            plates_[0].P[1] + plates_[0].P[2]
+          + plates_[1].P[1] + plates_[1].P[2]
+        );
+
+    gammaDot_ = mag(Urel)/H;
+    etaR_ = gammaDot_ > 0 ? tau/(mu*gammaDot_) : 0;
+    muE_ = mag(Pp) > VSMALL ? tau/Pp : 0;
+    Iv_ = mag(Pp) > VSMALL ? mu*gammaDot_/Pp : 0;
+
+    return true;
+}
+
+
+bool Foam::functionObjects::suspensionStress::write()
+{
+    OFstream& os = file();
+    writeCurrentTime(os);
+    for (const parts& p : plates_)
+    {
+        for (const scalar s : p.tau) { os << tab << s; }
+        for (const scalar s : p.P) { os << tab << s; }
+    }
+    os  << tab << gammaDot_ << tab << etaR_ << tab << muE_ << tab << Iv_
+        << endl;
+
+    if (log)
+    {
+        Info<< type() << " " << name() << ": tau "
+            << 0.5*(plates_[0].tau[3] + plates_[1].tau[3]) << " Pa, eta_r "
+            << etaR_ << nl << endl;
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,50 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# Refusals of the coupling before the first step, each with the file and key:
+# particles below the minimum cells per diameter, tau above the envelope
+# with particles, overlapping particles at start, fluid and particle boxes
+# or walls that differ, a coupling listed before the modules it couples.
+#------------------------------------------------------------------------------
+. "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
+
+# refuse <name> <regex> <commands to break a copy of the free-sphere case>
+refuse()
+{
+    local name="$1" regex="$2"
+    shift 2
+    copyCase lbmDem/freeSphereShear "$name"
+    setEntry "$name/system/controlDict" endTime 1e-5
+    ( cd "$name" && eval "$@" ) || fail "$name: could not modify the case"
+    if runCase "$name"
+    then
+        fail "$name: the run was not refused"
+    fi
+    grep -Eq "$regex" "$name/log.lbmDemFoam" \
+        || fail "$name: message does not match '$regex': $(grep -A6 'FATAL' "$name/log.lbmDemFoam" | head -8)"
+    note "ok: $name refused ($(grep -Em1 "$regex" "$name/log.lbmDemFoam" | sed 's/^ *//' | cut -c1-110))"
+}
+
+refuse tooSmall "spans 4 cells of dx.*below minCellsPerDiameter 5" \
+    "foamDictionary constant/couplingProperties -entry minCellsPerDiameter -add 5 > /dev/null; \
+     foamDictionary constant/fluidProperties -entry dx -set 2e-5 > /dev/null"
+grep -q "fluidProperties" tooSmall/log.lbmDemFoam || fail "tooSmall: file not named"
+
+refuse highTau "tau = 1.6 is above 1.5.*with particles" \
+    "foamDictionary constant/fluidProperties -entry tau -set 1.6 > /dev/null"
+
+refuse overlap "Particles overlap at the start by up to" \
+    "sed -i 's|position    1((2e-4 2e-4 1.6e-4));|position 2((2e-4 2e-4 1.6e-4) (2.7e-4 2e-4 1.6e-4));|; \
+             s|diameter    1(8e-5);|diameter 2(8e-5 8e-5);|; s|velocity    1((0 0 0));|velocity 2((0 0 0) (0 0 0));|' 0/particles/initial"
+grep -q "couplingProperties" overlap/log.lbmDemFoam || fail "overlap: file not named"
+
+refuse boxMismatch "must share the box and its walls" \
+    "foamDictionary constant/particlesProperties -entry L -set '(4e-4 4e-4 3.3e-4)' > /dev/null"
+
+refuse wallMismatch "moves at .* m/s \(fluid\) and" \
+    "foamDictionary constant/particlesProperties -entry walls/top/U -set '(0.2 0 0)' > /dev/null"
+
+refuse order "The coupling needs the fluid module 'fluid'" \
+    "foamDictionary system/controlDict -entry modules -set '{ coupling { libs (LBMDEM); } fluid { libs (LBM); } particles { libs (DEM); } }' > /dev/null"
+
+echo "PASS"
+#------------------------------------------------------------------------------
