@@ -39,13 +39,9 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
     const FixedList<bool, 3>& periodic = domain_.periodic();
     const std::ptrdiff_t bs = grid_.blockSize;
 
-    periodicGhost_.clear();
-    periodicImage_.clear();
-    wallLinks_.setSize(domain_.walls().size());
-    for (auto& links : wallLinks_)
-    {
-        links.clear();
-    }
+    // Single links first (sorted and merged into runs at the end)
+    std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>> periodicLinks;
+    List<std::vector<wallRun>> wallLinks(domain_.walls().size());
 
     auto inside = [&](const int c[3])
     {
@@ -101,11 +97,11 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
 
                     if (face < 0)
                     {
-                        periodicGhost_.push_back(io*bs + gIdx);
-                        periodicImage_.push_back
-                        (
+                        periodicLinks.push_back
+                        ({
+                            io*bs + gIdx,
                             io*bs + grid_.index(img[0], img[1], img[2])
-                        );
+                        });
                     }
                     else
                     {
@@ -116,12 +112,13 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
                           + L::c[i][1]*uw.y()
                           + L::c[i][2]*uw.z();
 
-                        wallLinks_[wi].push_back
+                        wallLinks[wi].push_back
                         (
-                            wallLink
+                            wallRun
                             {
                                 i*bs + grid_.index(xi[0], xi[1], xi[2]),
                                 io*bs + gIdx,
+                                1,
                                 Real(6*L::w[i]*cu),
                                 i
                             }
@@ -131,42 +128,57 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
             }
         }
     }
-}
 
-
-template<class L, class Real>
-void Foam::lbm::LbmSolver<L, Real>::sortLinks()
-{
-    // Visit memory in order: slot by slot, cell by cell
-    std::vector<std::size_t> order(periodicGhost_.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
+    // Runs of consecutive addresses (rows of a ghost plane, cells along a
+    // wall): the passes then stream through memory
+    std::sort(periodicLinks.begin(), periodicLinks.end());
+    periodicRuns_.clear();
+    for (const auto& lk : periodicLinks)
     {
-        order[k] = k;
-    }
-    std::sort
-    (
-        order.begin(), order.end(),
-        [&](std::size_t a, std::size_t b)
+        if
+        (
+            periodicRuns_.size()
+         && lk.first == periodicRuns_.back().ghost + periodicRuns_.back().length
+         && lk.second == periodicRuns_.back().image + periodicRuns_.back().length
+        )
         {
-            return periodicGhost_[a] < periodicGhost_[b];
+            ++periodicRuns_.back().length;
         }
-    );
-    std::vector<std::ptrdiff_t> g(order.size()), im(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-    {
-        g[k] = periodicGhost_[order[k]];
-        im[k] = periodicImage_[order[k]];
+        else
+        {
+            periodicRuns_.push_back({lk.first, lk.second, 1});
+        }
     }
-    periodicGhost_.swap(g);
-    periodicImage_.swap(im);
 
-    for (auto& links : wallLinks_)
+    wallRuns_.setSize(wallLinks.size());
+    forAll(wallLinks, wi)
     {
+        std::vector<wallRun>& links = wallLinks[wi];
         std::sort
         (
             links.begin(), links.end(),
-            [](const wallLink& a, const wallLink& b) { return a.in < b.in; }
+            [](const wallRun& a, const wallRun& b) { return a.in < b.in; }
         );
+        std::vector<wallRun>& runs = wallRuns_[wi];
+        runs.clear();
+        for (const wallRun& lk : links)
+        {
+            if
+            (
+                runs.size()
+             && lk.dir == runs.back().dir
+             && lk.term == runs.back().term
+             && lk.in == runs.back().in + runs.back().length
+             && lk.ghost == runs.back().ghost + runs.back().length
+            )
+            {
+                ++runs.back().length;
+            }
+            else
+            {
+                runs.push_back(lk);
+            }
+        }
     }
 }
 
@@ -177,51 +189,65 @@ void Foam::lbm::LbmSolver<L, Real>::boundaries()
 {
     Real* __restrict__ f = f_.data();
 
-    const std::ptrdiff_t nPeriodic = periodicGhost_.size();
-    const std::ptrdiff_t* ghost = periodicGhost_.data();
-    const std::ptrdiff_t* image = periodicImage_.data();
+    const std::ptrdiff_t nPeriodic = periodicRuns_.size();
+    const periodicRun* pr = periodicRuns_.data();
 
     #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t k = 0; k < nPeriodic; ++k)
     {
+        Real* __restrict__ g = f + pr[k].ghost;
+        Real* __restrict__ im = f + pr[k].image;
+        const std::ptrdiff_t n = pr[k].length;
         if (Fill)
         {
-            f[ghost[k]] = f[image[k]];
+            for (std::ptrdiff_t j = 0; j < n; ++j) { g[j] = im[j]; }
         }
         else
         {
-            f[image[k]] = f[ghost[k]];
+            for (std::ptrdiff_t j = 0; j < n; ++j) { im[j] = g[j]; }
         }
     }
 
-    forAll(wallLinks_, wi)
+    forAll(wallRuns_, wi)
     {
-        const std::vector<wallLink>& links = wallLinks_[wi];
-        const std::ptrdiff_t nLinks = links.size();
-        const wallLink* lk = links.data();
+        const std::vector<wallRun>& runs = wallRuns_[wi];
+        const std::ptrdiff_t nRuns = runs.size();
+        const wallRun* wr = runs.data();
 
         double Fx = 0, Fy = 0, Fz = 0;
 
         #pragma omp parallel for schedule(static) reduction(+:Fx,Fy,Fz)
-        for (std::ptrdiff_t k = 0; k < nLinks; ++k)
+        for (std::ptrdiff_t k = 0; k < nRuns; ++k)
         {
-            // Post-collision population leaving x towards the wall
-            const Real v = Fill ? f[lk[k].in] : f[lk[k].ghost];
-            const Real back = v + lk[k].term;
+            Real* __restrict__ in = f + wr[k].in;
+            Real* __restrict__ gh = f + wr[k].ghost;
+            const Real t = wr[k].term;
+            const std::ptrdiff_t n = wr[k].length;
 
+            // Post-collision populations leaving towards the wall come back
+            // with the moving-wall term; the wall gets c_opp(i) (2 f* + t)
+            // (the reference population 2 w_i rho0 left out: gauge pressure)
+            double m = 0;
             if (Fill)
             {
-                f[lk[k].ghost] = back;
+                for (std::ptrdiff_t j = 0; j < n; ++j)
+                {
+                    const Real v = in[j];
+                    gh[j] = v + t;
+                    m += 2*double(v) + double(t);
+                }
             }
             else
             {
-                f[lk[k].in] = back;
+                for (std::ptrdiff_t j = 0; j < n; ++j)
+                {
+                    const Real v = gh[j];
+                    in[j] = v + t;
+                    m += 2*double(v) + double(t);
+                }
             }
 
-            // Momentum given to the wall, c_opp(i) (2 f* + t); the
-            // reference population 2 w_i rho0 is left out (gauge pressure)
-            const double m = 2*double(v) + double(lk[k].term);
-            const int i = lk[k].dir;
+            const int i = wr[k].dir;
             Fx -= L::c[i][0]*m;
             Fy -= L::c[i][1]*m;
             Fz -= L::c[i][2]*m;
@@ -294,7 +320,6 @@ Foam::lbm::LbmSolver<L, Real>::LbmSolver
     setGrid();
     f_.resize(std::size_t(L::Q)*grid_.blockSize);
     setLinks();
-    sortLinks();
 }
 
 

@@ -78,29 +78,38 @@ class LbmSolver
         //- Force on each wall in the last step
         List<vector> wallForces_;
 
-        //- Periodic links: ghost and image (slot-resolved indices)
-        std::vector<std::ptrdiff_t> periodicGhost_;
-        std::vector<std::ptrdiff_t> periodicImage_;
-
-        //- A bounce-back link: population i enters cell x from the wall
-        struct wallLink
+        //- Periodic links in runs of consecutive slots: ghost and image
+        //  (slot-resolved indices) of the first, and the run length
+        struct periodicRun
         {
-            std::ptrdiff_t in;      //!< slot i of cell x
-            std::ptrdiff_t ghost;   //!< slot opp(i) of ghost x - c_i
+            std::ptrdiff_t ghost;
+            std::ptrdiff_t image;
+            std::ptrdiff_t length;
+        };
+        std::vector<periodicRun> periodicRuns_;
+
+        //- Bounce-back links in runs: population i enters cells x..x+n-1
+        //  from the wall (slot i of x, slot opp(i) of the ghost x - c_i)
+        struct wallRun
+        {
+            std::ptrdiff_t in;      //!< slot i of the first cell
+            std::ptrdiff_t ghost;   //!< slot opp(i) of its ghost
+            std::ptrdiff_t length;
             Real term;              //!< moving-wall term t_i
             int dir;                //!< i
         };
 
-        //- Wall links, grouped by wall
-        List<std::vector<wallLink>> wallLinks_;
+        //- Wall runs, grouped by wall
+        List<std::vector<wallRun>> wallRuns_;
 
 
     // Private Member Functions
 
         //- Build the padded grid and the link lists
         void setGrid();
+
+        //- Build the boundary links and merge them into runs
         void setLinks();
-        void sortLinks();
 
         //- Boundary pass after an even step (fill) or odd step (fix)
         template<bool Fill>
