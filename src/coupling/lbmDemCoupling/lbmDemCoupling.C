@@ -341,7 +341,7 @@ Foam::lbmDemCoupling::lbmDemCoupling
 
     Info<< "Coupling (partially saturated cells) of " << fluid_.name()
         << " and " << particles_.name() << nl
-        << "    solid fraction " << dict_.getOrDefault<word>("solidFraction", "exact")
+        << "    solid fraction " << dict_.getOrDefault<word>("solidFraction", "planeCut")
         << ", weighting " << weightingName << nl
         << "    " << c.size() << " particles, D/dx in ["
         << (c.size() ? 2*min(c.radius)/dx : 0) << ", "

@@ -44,7 +44,7 @@ Usage
     \verbatim
     fluid               fluid;          // module names
     particles           particles;
-    solidFraction       exact;          // exact | subSampled | edgeLength
+    solidFraction       planeCut;       // planeCut | exact | subSampled | edgeLength
     subSampledCoeffs    { n 4; }
     weighting           NobleTorczynski;    // or fraction (B = gamma)
     minCellsPerDiameter 4;
@@ -56,7 +56,7 @@ Usage
         Property      | Description                          | Required | Default
         fluid         | name of the fluid module             | no  | fluid
         particles     | name of the particle module          | no  | particles
-        solidFraction | covered-fraction method              | no  | exact
+        solidFraction | covered-fraction method              | no  | planeCut
         weighting     | B(gamma): NobleTorczynski or fraction| no  | NobleTorczynski
         minCellsPerDiameter | smallest D/dx accepted         | no  | 4
         maxOverlap    | overlap/D accepted at start          | no  | 1e-3

@@ -25,13 +25,19 @@ void Foam::coupling::particleImprint::imprintAll
     Real* s = static_cast<Real*>(solver_.solidData());
 
     // Clear the cells of the previous imprint
-    for (const std::ptrdiff_t idx : touched_)
     {
-        gammaSum_[idx] = 0;
-        s[idx] = 0;
-        s[bs + idx] = 0;
-        s[2*bs + idx] = 0;
-        s[3*bs + idx] = 0;
+        const std::ptrdiff_t nOld = touched_.size();
+        const std::ptrdiff_t* old = touched_.data();
+        #pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t c = 0; c < nOld; ++c)
+        {
+            const std::ptrdiff_t idx = old[c];
+            gammaSum_[idx] = 0;
+            s[idx] = 0;
+            s[bs + idx] = 0;
+            s[2*bs + idx] = 0;
+            s[3*bs + idx] = 0;
+        }
     }
     touched_.clear();
     cells_.resize(nP);

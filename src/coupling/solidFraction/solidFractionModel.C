@@ -25,7 +25,7 @@ Foam::coupling::solidFractionModel::New(const dictionary& dict)
             dict,
             "solidFraction",
             dictionaryConstructorTablePtr_->sortedToc(),
-            "exact"
+            "planeCut"
         );
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);

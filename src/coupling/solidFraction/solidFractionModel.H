@@ -12,14 +12,18 @@ Description
                   form of the disk-rectangle overlap area (round-off level)
     - subSampled: the fraction of n^3 sample points inside (error ~ 1/n^2
                   per cell for the smooth part; n settable)
-    - edgeLength: the mean fraction of the 12 cell edges inside (cheapest)
+    - edgeLength: the mean fraction of the 12 cell edges inside (cheap,
+                  but a few percent off per cell)
+    - planeCut:   the cell below the sphere's tangent plane, with a
+                  curvature correction (closed form; cell error ~1e-3, as
+                  cheap as edgeLength): the default
     Cells whose centre is farther than R + sqrt(3)/2 are empty, nearer than
     R - sqrt(3)/2 full, for every method.
 
 Usage
     In constant/couplingProperties:
     \verbatim
-    solidFraction   exact;          // exact | subSampled | edgeLength
+    solidFraction   planeCut;       // planeCut | exact | subSampled | edgeLength
     subSampledCoeffs { n 4; }       // for subSampled
     \endverbatim
 
@@ -70,7 +74,7 @@ public:
         solidFractionModel() = default;
 
 
-    //- Select from the 'solidFraction' entry of dict (default exact)
+    //- Select from the 'solidFraction' entry of dict (default planeCut)
     static autoPtr<solidFractionModel> New(const dictionary& dict);
 
 
