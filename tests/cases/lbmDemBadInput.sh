@@ -3,7 +3,8 @@
 # Refusals of the coupling before the first step, each with the file and key:
 # particles below the minimum cells per diameter, tau above the envelope
 # with particles, overlapping particles at start, fluid and particle boxes
-# or walls that differ, a coupling listed before the modules it couples.
+# or walls that differ, DEM sub-steps above t_c/10, a coupling listed
+# before the modules it couples.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -42,6 +43,10 @@ refuse boxMismatch "must share the box and its walls" \
 
 refuse wallMismatch "moves at .* m/s \(fluid\) and" \
     "foamDictionary constant/particlesProperties -entry walls/top/U -set '(0.2 0 0)' > /dev/null"
+
+refuse subCycles "subCycles 2 gives DEM steps of .* above t_c/10" \
+    "foamDictionary constant/couplingProperties -entry subCycles -add 2 > /dev/null"
+grep -Eq "A value that works: subCycles [0-9]+" subCycles/log.lbmDemFoam || fail "subCycles: no working value"
 
 refuse order "The coupling needs the fluid module 'fluid'" \
     "foamDictionary system/controlDict -entry modules -set '{ coupling { libs (LBMDEM); } fluid { libs (LBM); } particles { libs (DEM); } }' > /dev/null"

@@ -345,9 +345,7 @@ Foam::lbmDemCoupling::lbmDemCoupling
         << ", weighting " << weightingName << nl
         << "    " << c.size() << " particles, D/dx in ["
         << (c.size() ? 2*min(c.radius)/dx : 0) << ", "
-        << (c.size() ? 2*max(c.radius)/dx : 0) << "]" << nl
-        << "    DEM sub-steps per lattice step: " << particles_.nSubCycles()
-        << " (" << particles_.subDeltaT() << " s)" << nl;
+        << (c.size() ? 2*max(c.radius)/dx : 0) << "]" << nl;
     if (fixedParticles_)
     {
         Info<< "    particles fixed: positions and velocities as read" << nl;
@@ -364,6 +362,38 @@ Foam::lbmDemCoupling::lbmDemCoupling
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::lbmDemCoupling::setDeltaT(const scalar deltaT)
+{
+    // DEM sub-steps per lattice step: from the contact time (auto), or given
+    const entry* sub = dict_.findEntry("subCycles", keyType::LITERAL);
+    const bool given =
+        sub && sub->isStream() && sub->stream().size()
+     && !(sub->stream()[0].isWord() && sub->stream()[0].wordToken() == "auto");
+    if (given)
+    {
+        const label n = inputChecks::getLabelOrDefault
+        (
+            dict_, "subCycles", 1, 1, 1000000
+        );
+        if (!particles_.setSubCycles(n, deltaT))
+        {
+            OStringStream os;
+            os  << "subCycles " << n << " gives DEM steps of " << deltaT/n
+                << " s, above t_c/10 = "
+                << 0.1*particles_.solver().contactTime() << " s." << nl
+                << "    A value that works: subCycles "
+                << label(std::ceil(deltaT/(0.02*particles_.solver().contactTime())))
+                << " (t_c/50), or subCycles auto";
+            inputChecks::fatal(dict_, "subCycles", os.str());
+        }
+    }
+
+    Info<< "    coupling: " << particles_.nSubCycles()
+        << " DEM sub-steps per lattice step (" << particles_.subDeltaT()
+        << " s)" << nl;
+}
+
 
 void Foam::lbmDemCoupling::evolve()
 {

@@ -50,6 +50,7 @@ Usage
     minCellsPerDiameter 4;
     lubrication         none;           // or { type NguyenLadd; ... }
     particleMotion      free;           // or fixed
+    subCycles           auto;           // DEM steps per lattice step, or n
     \endverbatim
 
     \table
@@ -59,6 +60,9 @@ Usage
         solidFraction | covered-fraction method              | no  | planeCut
         weighting     | B(gamma): NobleTorczynski or fraction| no  | NobleTorczynski
         minCellsPerDiameter | smallest D/dx accepted         | no  | 4
+        subCycles     | DEM sub-steps per lattice step: auto
+                        (from the contact time, t_c/50) or n, refused
+                        if the DEM step exceeds t_c/10       | no  | auto
         maxOverlap    | overlap/D accepted at start          | no  | 1e-3
         lubrication   | lubrication correction               | no  | none
         particleMotion| free, or fixed: particles keep the positions and
@@ -189,6 +193,9 @@ public:
         // solverModule
 
             virtual scalar deltaT() const { return GREAT; }
+
+            //- After the particles got the host step: impose subCycles
+            virtual void setDeltaT(const scalar deltaT);
             virtual void evolve();
             virtual void report(Ostream& os) const;
             virtual bool readState() { return false; }

@@ -143,6 +143,21 @@ void Foam::demParticles::setDeltaT(const scalar deltaT)
 }
 
 
+bool Foam::demParticles::setSubCycles(const label n, const scalar deltaT)
+{
+    if (n < 1 || deltaT/n > 0.1*solver_.contactTime())
+    {
+        return false;
+    }
+    nSub_ = n;
+    dtSub_ = deltaT/n;
+    Info<< "    " << name() << ": " << nSub_ << " sub-steps of " << dtSub_
+        << " s per host step (t_c/" << solver_.contactTime()/dtSub_ << ")"
+        << nl;
+    return true;
+}
+
+
 void Foam::demParticles::evolve()
 {
     const auto t0 = std::chrono::steady_clock::now();

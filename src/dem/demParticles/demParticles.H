@@ -206,6 +206,10 @@ public:
 
             //- Sub-steps per host step and their size (s)
             label nSubCycles() const { return nSub_; }
+
+            //- Impose n sub-steps per host step of deltaT (a coupling's
+            //  choice); false if that makes the step exceed t_c/10
+            bool setSubCycles(const label n, const scalar deltaT);
             scalar subDeltaT() const { return dtSub_; }
 
             //- Force of the particles on a wall (N), mean over the
