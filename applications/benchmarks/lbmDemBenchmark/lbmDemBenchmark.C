@@ -181,7 +181,7 @@ int main(int argc, char *argv[])
     const label box = args.getOrDefault<label>("box", 8);
     const label nSteps = args.getOrDefault<label>("steps", 20);
     const label repeats = args.getOrDefault<label>("repeats", 3);
-    const word fraction = args.getOrDefault<word>("solidFraction", "subSampled");
+    const word fraction = args.getOrDefault<word>("solidFraction", "planeCut");
     const fileName scratch = args.getOrDefault<fileName>("dir", "/tmp");
 
     Info<< "# lbmDemBenchmark: box " << box << " Dmax, " << cells
