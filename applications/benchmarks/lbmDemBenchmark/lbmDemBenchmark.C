@@ -30,7 +30,8 @@ Usage
       - \par -box \<n\>            box edge in Dmax (default 8)
       - \par -steps \<n\>          steps per repeat (default 20)
       - \par -repeats \<n\>        repeats (default 3)
-      - \par -solidFraction \<name\>  exact, subSampled or edgeLength
+      - \par -solidFraction \<name\>  planeCut (default), exact, subSampled or
+                                  edgeLength
       - \par -dir \<dir\>          scratch directory (default /tmp)
 
 \*---------------------------------------------------------------------------*/

@@ -61,7 +61,8 @@ Usage
         weighting     | B(gamma): NobleTorczynski or fraction| no  | NobleTorczynski
         minCellsPerDiameter | smallest D/dx accepted         | no  | 4
         subCycles     | DEM sub-steps per lattice step: auto
-                        (from the contact time, t_c/50) or n, refused
+                        (from the particles' own step, by default
+                        t_c/stepsPerContact = t_c/50) or n, refused
                         if the DEM step exceeds t_c/10       | no  | auto
         maxOverlap    | overlap/D accepted at start          | no  | 1e-3
         lubrication   | lubrication correction               | no  | none

@@ -7,7 +7,245 @@
 #include <cmath>
 #include <algorithm>
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- i modulo n in [0, n)
+inline int wrapIndex(const int i, const int n)
+{
+    const int m = i % n;
+    return m < 0 ? m + n : m;
+}
+
+//- Call f(i, ii) for the unwrapped cells i in [lo, hi] of a row of n cells,
+//  ii the wrapped index, in runs of consecutive addresses
+template<class Func>
+inline void forRun(int lo, const int hi, const int n, const bool periodic, Func f)
+{
+    while (lo <= hi)
+    {
+        const int ii = periodic ? wrapIndex(lo, n) : lo;
+        const int len = std::min(hi - lo + 1, n - ii);
+        const int shift = ii - lo;
+        for (int i = lo; i < lo + len; ++i)
+        {
+            f(i, i + shift);
+        }
+        lo += len;
+    }
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class Real>
+void Foam::coupling::particleImprint::clearPlane(const int kk, Real* s)
+{
+    const lbm::latticeGrid& g = solver_.grid();
+    const std::ptrdiff_t bs = g.blockSize;
+    for (int jj = 0; jj < g.ny; ++jj)
+    {
+        char& used = rowUsed_[jj + std::ptrdiff_t(g.ny)*kk];
+        if (!used)
+        {
+            continue;
+        }
+        used = 0;
+        const std::ptrdiff_t first = g.index(0, jj, kk);
+        std::fill_n(gammaSum_.data() + first, g.nx, 0.0);
+        for (int a = 0; a < 4; ++a)
+        {
+            std::fill_n(s + a*bs + first, g.nx, Real(0));
+        }
+    }
+}
+
+
+template<class Real>
+void Foam::coupling::particleImprint::normalisePlane
+(
+    const int kk,
+    Real* s,
+    label& nCovered,
+    scalar& volume
+) const
+{
+    const lbm::latticeGrid& g = solver_.grid();
+    const std::ptrdiff_t bs = g.blockSize;
+    const double t = tau_ - 0.5;
+    const bool NT = weighting_ == weighting::NobleTorczynski;
+
+    for (int jj = 0; jj < g.ny; ++jj)
+    {
+        if (!rowUsed_[jj + std::ptrdiff_t(g.ny)*kk])
+        {
+            continue;
+        }
+        const std::ptrdiff_t first = g.index(0, jj, kk);
+        const double* __restrict__ G = gammaSum_.data() + first;
+        Real* __restrict__ sB = s + first;
+        Real* __restrict__ sx = s + bs + first;
+        Real* __restrict__ sy = s + 2*bs + first;
+        Real* __restrict__ sz = s + 3*bs + first;
+
+        label n = 0;
+        double vol = 0;
+        #pragma omp simd reduction(+:n, vol)
+        for (int i = 0; i < g.nx; ++i)
+        {
+            const double Gi = G[i];
+            if (Gi > 0)
+            {
+                const double Gc = Gi < 1 ? Gi : 1;
+                sB[i] = Real(NT ? Gc*t/((1 - Gc) + t) : Gc);
+                sx[i] = Real(sx[i]/Gi);
+                sy[i] = Real(sy[i]/Gi);
+                sz[i] = Real(sz[i]/Gi);
+                n += 1;
+                vol += Gi;
+            }
+        }
+        nCovered += n;
+        volume += vol;
+    }
+}
+
+
+template<class Real>
+void Foam::coupling::particleImprint::imprintPlane
+(
+    const vector& c,
+    const scalar r,
+    const vector& vp,
+    const vector& wp,
+    const int k,
+    planePart& part,
+    Real* s
+)
+{
+    const lbm::latticeGrid& g = solver_.grid();
+    const std::ptrdiff_t bs = g.blockSize;
+    const int n[3] = {g.nx, g.ny, g.nz};
+    const int kk = periodic_[2] ? wrapIndex(k, n[2]) : k;
+
+    part.rows.clear();
+    part.cut.clear();
+    part.cx = c.x();
+    const scalar dz = k + 0.5 - c.z();
+    part.dz = dz;
+
+    // Squared distances to the nearest and farthest points of the cells
+    // add up per axis: rows and runs from the y and z parts
+    const scalar R2 = r*r;
+    const scalar ez = std::abs(dz);
+    const scalar nz2 = ez > 0.5 ? sqr(ez - 0.5) : 0;
+    const scalar fz2 = sqr(ez + 0.5);
+    if (nz2 >= R2)
+    {
+        return;
+    }
+    const scalar ry = std::sqrt(R2 - nz2);
+
+    const int j0 = int(std::floor(c.y() - ry));
+    const int j1 = int(std::floor(c.y() + ry));
+    for (int j = j0; j <= j1; ++j)
+    {
+        if (!periodic_[1] && (j < 0 || j >= n[1]))
+        {
+            continue;
+        }
+        const int jj = periodic_[1] ? wrapIndex(j, n[1]) : j;
+
+        const scalar dy = j + 0.5 - c.y();
+        const scalar ey = std::abs(dy);
+        const scalar near2 = (ey > 0.5 ? sqr(ey - 0.5) : 0) + nz2;
+        if (near2 >= R2)
+        {
+            continue;
+        }
+
+        // Cells overlapping the sphere, and those inside it
+        const scalar qo = std::sqrt(R2 - near2);
+        int i0 = int(std::floor(c.x() - qo));
+        int i1 = int(std::floor(c.x() + qo));
+        int a = i1 + 1, b = i1;
+        const scalar far2 = sqr(ey + 0.5) + fz2;
+        if (far2 < R2)
+        {
+            const scalar qi = std::sqrt(R2 - far2);
+            const int ai = int(std::ceil(c.x() - qi));
+            const int bi = int(std::floor(c.x() + qi)) - 1;
+            if (ai <= bi)
+            {
+                a = ai;
+                b = bi;
+            }
+        }
+        if (!periodic_[0])
+        {
+            i0 = std::max(i0, 0);
+            i1 = std::min(i1, n[0] - 1);
+            if (i0 > i1)
+            {
+                continue;
+            }
+            a = std::max(a, i0);
+            b = std::min(b, i1);
+            if (a > b)
+            {
+                a = i1 + 1;
+                b = i1;
+            }
+        }
+
+        const std::ptrdiff_t base = g.index(0, jj, kk);
+        part.rows.push_back({base, i0, a, b, i1, dy});
+        rowUsed_[jj + std::ptrdiff_t(n[1])*kk] = 1;
+
+        // u_s = v + omega x (rx, dy, dz): x part constant along the row
+        const scalar usx = vp.x() + wp.y()*dz - wp.z()*dy;
+        const scalar usy0 = vp.y() - wp.x()*dz;
+        const scalar usz0 = vp.z() + wp.x()*dy;
+        const scalar wy = wp.y(), wz = wp.z(), cx = c.x();
+
+        double* __restrict__ G = gammaSum_.data() + base;
+        Real* __restrict__ sx = s + bs + base;
+        Real* __restrict__ sy = s + 2*bs + base;
+        Real* __restrict__ sz = s + 3*bs + base;
+
+        auto add = [&](const int i, const int ii, const scalar gamma)
+        {
+            const scalar rx = i + 0.5 - cx;
+            G[ii] += gamma;
+            sx[ii] += Real(gamma*usx);
+            sy[ii] += Real(gamma*(usy0 + wz*rx));
+            sz[ii] += Real(gamma*(usz0 - wy*rx));
+        };
+        auto addCut = [&](const int i, const int ii)
+        {
+            const scalar gamma =
+                fraction_.clippedFraction(vector(i + 0.5 - cx, dy, dz), r);
+            part.cut.push_back(gamma);
+            if (gamma > 0)
+            {
+                add(i, ii, gamma);
+            }
+        };
+
+        forRun(i0, a - 1, n[0], periodic_[0], addCut);
+        forRun
+        (
+            a, b, n[0], periodic_[0],
+            [&](const int i, const int ii) { add(i, ii, 1); }
+        );
+        forRun(b + 1, i1, n[0], periodic_[0], addCut);
+    }
+}
+
 
 template<class Real>
 void Foam::coupling::particleImprint::imprintAll
@@ -19,180 +257,129 @@ void Foam::coupling::particleImprint::imprintAll
 )
 {
     const lbm::latticeGrid& g = solver_.grid();
-    const std::ptrdiff_t bs = g.blockSize;
-    const int n[3] = {g.nx, g.ny, g.nz};
+    const int nz = g.nz;
     const label nP = x.size();
     Real* s = static_cast<Real*>(solver_.solidData());
 
-    // Clear the cells of the previous imprint
-    {
-        const std::ptrdiff_t nOld = touched_.size();
-        const std::ptrdiff_t* old = touched_.data();
-        #pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t c = 0; c < nOld; ++c)
-        {
-            const std::ptrdiff_t idx = old[c];
-            gammaSum_[idx] = 0;
-            s[idx] = 0;
-            s[bs + idx] = 0;
-            s[2*bs + idx] = 0;
-            s[3*bs + idx] = 0;
-        }
-    }
-    touched_.clear();
-    cells_.resize(nP);
-
-    // z-slabs thicker than a particle's reach (2 R + 3 cells): spheres of
-    // slabs of the same parity never share a cell, so each parity runs in
-    // parallel without atomics, and every cell sums its spheres in the
-    // same order whatever the number of threads
-    const scalar Rmax = nP ? max(R) : 0;
-    const int reach = int(std::ceil(2*Rmax + 3));
-    int nSlabs = std::max(1, n[2]/std::max(reach, 1));
-    if (periodic_[2] && nSlabs % 2 == 1)
-    {
-        // The first and last slab touch across the periodic face
-        nSlabs = std::max(1, nSlabs - 1);
-    }
-    if (nSlabs < 2)
-    {
-        nSlabs = 1;
-    }
-    const scalar slabT = scalar(n[2])/nSlabs;
-
-    std::vector<std::vector<label>> slabs(nSlabs);
+    // The planes each sphere overlaps, and its parts there
+    partStart_.resize(nP + 1);
+    partStart_[0] = 0;
+    std::vector<int> kStart(nP);
     for (label p = 0; p < nP; ++p)
     {
-        scalar z = x[p].z();
-        if (periodic_[2])
+        int k0 = int(std::floor(x[p].z() - R[p]));
+        int k1 = int(std::floor(x[p].z() + R[p]));
+        if (!periodic_[2])
         {
-            z -= n[2]*std::floor(z/n[2]);
+            k0 = std::max(k0, 0);
+            k1 = std::min(k1, nz - 1);
         }
-        const int k = std::min(nSlabs - 1, std::max(0, int(z/slabT)));
-        slabs[k].push_back(p);
+        kStart[p] = k0;
+        partStart_[p + 1] = partStart_[p] + std::max(0, k1 - k0 + 1);
+    }
+    parts_.resize(partStart_[nP]);
+
+    planes_.resize(nz);
+    for (auto& pl : planes_)
+    {
+        pl.clear();
+    }
+    for (label p = 0; p < nP; ++p)
+    {
+        for (label q = partStart_[p]; q < partStart_[p + 1]; ++q)
+        {
+            const int k = kStart[p] + int(q - partStart_[p]);
+            const int kk = periodic_[2] ? wrapIndex(k, nz) : k;
+            planes_[kk].push_back({p, q, k});
+        }
     }
 
-    std::vector<std::vector<std::ptrdiff_t>> newCells(nSlabs);
+    // Each plane by one thread: cleared, imprinted sphere by sphere in
+    // their order, normalised
+    label nCovered = 0;
     scalar volume = 0;
 
-    for (int parity = 0; parity < (nSlabs > 1 ? 2 : 1); ++parity)
+    #pragma omp parallel for schedule(dynamic) reduction(+:nCovered, volume)
+    for (int kk = 0; kk < nz; ++kk)
     {
-        #pragma omp parallel for schedule(dynamic) reduction(+:volume)
-        for (int k = parity; k < nSlabs; k += (nSlabs > 1 ? 2 : 1))
+        clearPlane<Real>(kk, s);
+        for (const planeEntry& e : planes_[kk])
         {
-            for (const label p : slabs[k])
-            {
-                std::vector<cellEntry>& list = cells_[p];
-                list.clear();
-                imprintSphere<Real>(x[p], R[p], v[p], omega[p], list, s, newCells[k]);
-                for (const cellEntry& e : list)
-                {
-                    volume += e.gamma;
-                }
-            }
+            const label p = e.particle;
+            imprintPlane<Real>
+            (
+                x[p], R[p], v[p], omega[p], e.k, parts_[e.part], s
+            );
         }
+        normalisePlane<Real>(kk, s, nCovered, volume);
     }
+
+    nCovered_ = nCovered;
     solidVolume_ = volume;
-
-    for (const auto& cells : newCells)
-    {
-        touched_.insert(touched_.end(), cells.begin(), cells.end());
-    }
-
-    // Normalise: B from the clipped sum, velocity the gamma-weighted mean
-    const std::ptrdiff_t nTouched = touched_.size();
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t c = 0; c < nTouched; ++c)
-    {
-        const std::ptrdiff_t idx = touched_[c];
-        const double G = gammaSum_[idx];
-        s[idx] = Real(B(std::min(G, 1.0)));
-        s[bs + idx] = Real(s[bs + idx]/G);
-        s[2*bs + idx] = Real(s[2*bs + idx]/G);
-        s[3*bs + idx] = Real(s[3*bs + idx]/G);
-    }
-
-    nCovered_ = nTouched;
 }
 
 
 template<class Real>
-void Foam::coupling::particleImprint::imprintSphere
-(
-    const vector& c,
-    const scalar r,
-    const vector& vp,
-    const vector& wp,
-    std::vector<cellEntry>& list,
-    Real* s,
-    std::vector<std::ptrdiff_t>& newCells
-)
+void Foam::coupling::particleImprint::partForces(planePart& part) const
 {
     const lbm::latticeGrid& g = solver_.grid();
     const std::ptrdiff_t bs = g.blockSize;
-    const int n[3] = {g.nx, g.ny, g.nz};
+    const int nx = g.nx;
+    const bool px = periodic_[0];
+    const Real* __restrict__ F = static_cast<const Real*>(solver_.solidForceData());
+    const double* __restrict__ G = gammaSum_.data();
 
-    // Cells whose centre is within R + sqrt(3)/2 can be covered
-    const scalar reach = r + 0.8660254037844386;
-    const scalar reach2 = reach*reach;
+    const scalar dz = part.dz, cx = part.cx;
+    const scalar* cut = part.cut.data();
+    vector fp(Zero), tp(Zero);
 
-    const int k0 = int(std::floor(c.z() - reach));
-    const int k1 = int(std::floor(c.z() + reach));
-    for (int k = k0; k <= k1; ++k)
+    // The kernel has streamed the whole lattice since it wrote these
+    // forces: fetch all rows at once rather than miss row after row
+    for (const rowSpan& row : part.rows)
     {
-        int kk = k;
-        if (periodic_[2]) { kk = ((k % n[2]) + n[2]) % n[2]; }
-        else if (k < 0 || k >= n[2]) { continue; }
-
-        const scalar dz = k + 0.5 - c.z();
-        const scalar rz2 = reach2 - dz*dz;
-        if (rz2 <= 0) { continue; }
-        const scalar ry = std::sqrt(rz2);
-
-        const int j0 = int(std::floor(c.y() - ry));
-        const int j1 = int(std::floor(c.y() + ry));
-        for (int j = j0; j <= j1; ++j)
+        const int lo = px ? wrapIndex(row.i0, nx) : row.i0;
+        const int hi = px ? wrapIndex(row.i1, nx) : row.i1;
+        for (const int i : {lo, hi})
         {
-            int jj = j;
-            if (periodic_[1]) { jj = ((j % n[1]) + n[1]) % n[1]; }
-            else if (j < 0 || j >= n[1]) { continue; }
-
-            const scalar dy = j + 0.5 - c.y();
-            const scalar ryz2 = rz2 - dy*dy;
-            if (ryz2 <= 0) { continue; }
-            const scalar rx = std::sqrt(ryz2);
-
-            // Only the cells of this row within reach
-            const int i0 = int(std::floor(c.x() - rx - 0.5)) + 1;
-            const int i1 = int(std::floor(c.x() + rx - 0.5));
-            for (int i = i0; i <= i1; ++i)
-            {
-                int ii = i;
-                if (periodic_[0]) { ii = ((i % n[0]) + n[0]) % n[0]; }
-                else if (i < 0 || i >= n[0]) { continue; }
-
-                // Unwrapped cell centre relative to the sphere: the image
-                // of the cell nearest to this sphere
-                const vector rc(i + 0.5 - c.x(), dy, dz);
-                const scalar gamma = fraction_.fraction(rc, r);
-                if (gamma <= 0) { continue; }
-
-                const std::ptrdiff_t idx = g.index(ii, jj, kk);
-                list.push_back({idx, gamma, rc});
-
-                if (gammaSum_[idx] == 0)
-                {
-                    newCells.push_back(idx);
-                }
-                gammaSum_[idx] += gamma;
-
-                const vector us = vp + (wp ^ rc);
-                s[bs + idx] += Real(gamma*us.x());
-                s[2*bs + idx] += Real(gamma*us.y());
-                s[3*bs + idx] += Real(gamma*us.z());
-            }
+            const std::ptrdiff_t idx = row.base + i;
+            __builtin_prefetch(F + idx);
+            __builtin_prefetch(F + bs + idx);
+            __builtin_prefetch(F + 2*bs + idx);
+            __builtin_prefetch(G + idx);
         }
     }
+
+    for (const rowSpan& row : part.rows)
+    {
+        const scalar dy = row.dy;
+        auto take = [&](const int i, const int ii, const scalar gamma)
+        {
+            const std::ptrdiff_t idx = row.base + ii;
+            const scalar share = gamma/G[idx];
+            const vector fc(F[idx], F[bs + idx], F[2*bs + idx]);
+            fp += share*fc;
+            tp += share*(vector(i + 0.5 - cx, dy, dz) ^ fc);
+        };
+        auto takeCut = [&](const int i, const int ii)
+        {
+            const scalar gamma = *cut++;
+            if (gamma > 0)
+            {
+                take(i, ii, gamma);
+            }
+        };
+
+        forRun(row.i0, row.a - 1, nx, px, takeCut);
+        forRun
+        (
+            row.a, row.b, nx, px,
+            [&](const int i, const int ii) { take(i, ii, 1); }
+        );
+        forRun(row.b + 1, row.i1, nx, px, takeCut);
+    }
+
+    part.force = fp;
+    part.torque = tp;
 }
 
 
@@ -201,28 +388,32 @@ void Foam::coupling::particleImprint::gather
 (
     vectorField& force,
     vectorField& torque
-) const
+)
 {
-    const std::ptrdiff_t bs = solver_.grid().blockSize;
-    const Real* F = static_cast<const Real*>(solver_.solidForceData());
-    const label n = cells_.size();
+    // Plane by plane, as imprinted, while the plane's cells are in cache;
+    // then each sphere sums its parts in plane order
+    const int nz = planes_.size();
+    #pragma omp parallel for schedule(dynamic)
+    for (int kk = 0; kk < nz; ++kk)
+    {
+        for (const planeEntry& e : planes_[kk])
+        {
+            partForces<Real>(parts_[e.part]);
+        }
+    }
 
+    const label n = label(partStart_.size()) - 1;
     force.setSize(n);
     torque.setSize(n);
 
-    #pragma omp parallel for schedule(dynamic, 4)
+    #pragma omp parallel for schedule(static)
     for (label p = 0; p < n; ++p)
     {
         vector fp(Zero), tp(Zero);
-        for (const cellEntry& e : cells_[p])
+        for (label q = partStart_[p]; q < partStart_[p + 1]; ++q)
         {
-            const scalar share = e.gamma/gammaSum_[e.index];
-            const vector fc
-            (
-                F[e.index], F[bs + e.index], F[2*bs + e.index]
-            );
-            fp += share*fc;
-            tp += share*(e.r ^ fc);
+            fp += parts_[q].force;
+            tp += parts_[q].torque;
         }
         force[p] = fp;
         torque[p] = tp;
@@ -245,9 +436,11 @@ Foam::coupling::particleImprint::particleImprint
     weighting_(w),
     tau_(tau),
     periodic_(solver.domain().periodic()),
-    cells_(),
-    touched_(),
+    parts_(),
+    partStart_(1, 0),
+    planes_(),
     gammaSum_(),
+    rowUsed_(std::size_t(solver.grid().ny)*solver.grid().nz, 0),
     nCovered_(0),
     solidVolume_(0)
 {
@@ -292,7 +485,7 @@ void Foam::coupling::particleImprint::forces
 (
     vectorField& force,
     vectorField& torque
-) const
+)
 {
     if (solver_.precision() == "single")
     {

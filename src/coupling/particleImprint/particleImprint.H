@@ -11,18 +11,23 @@ Description
     solver's solid fields, and afterwards sums the cells' forces into the
     hydrodynamic force and torque of each sphere.
 
-    For each sphere the cells within its reach, row by row with periodic
-    images, get their covered fraction gamma_p from the selected
-    solidFractionModel. Spheres are processed in parallel by z-slabs
-    thicker than a sphere's reach, even slabs then odd ones, so that no two
-    threads write one cell. Several spheres may share a cell: the cell takes
-    gamma = min(1, sum_p gamma_p), the solid velocity
-    sum_p gamma_p (v_p + omega_p x r) / sum_p gamma_p, and B(gamma, tau)
-    (B = gamma, or Noble & Torczynski's gamma (tau - 1/2)/((1 - gamma) +
-    (tau - 1/2))). Each sphere then receives the share gamma_p/sum gamma of
-    the force of each of its cells, and the torque of that share about its
-    centre. The sums run in a fixed order: the result does not depend on the
-    number of threads, and a restarted run repeats it bit for bit.
+    Each sphere is cut into its lattice planes and rows. In each row the
+    cells whose farthest corner is inside the sphere form one interval of
+    fully covered cells (gamma_p = 1, no model call); only the cells the
+    surface cuts get their fraction from the selected solidFractionModel.
+    Planes are imprinted in parallel, each by one thread, each sphere's
+    part of it in the spheres' order: no two threads write one cell, every
+    cell sums its spheres in the same order whatever the number of threads,
+    and the plane is cleared and normalised while it is in cache.
+
+    Several spheres may share a cell: the cell takes gamma = min(1, sum_p
+    gamma_p), the solid velocity sum_p gamma_p (v_p + omega_p x r) / sum_p
+    gamma_p, and B(gamma, tau) (B = gamma, or Noble & Torczynski's
+    gamma (tau - 1/2)/((1 - gamma) + (tau - 1/2))). Each sphere then
+    receives the share gamma_p/sum gamma of the force of each of its cells
+    and the torque of that share about its centre, summed plane by plane in
+    a fixed order: the result does not depend on the number of threads, and
+    a restarted run repeats it bit for bit.
 
     Everything here is in lattice units (cell size 1, time step 1).
 
@@ -63,13 +68,34 @@ public:
 
 private:
 
-    //- A covered cell of one sphere
-    struct cellEntry
+    //- The cells of one sphere in one lattice row: [i0, i1] overlap the
+    //  sphere, [a, b] of them are fully covered (unwrapped x indices)
+    struct rowSpan
     {
-        std::ptrdiff_t index;   //!< padded cell index
-        scalar gamma;           //!< fraction covered by this sphere
-        vector r;               //!< cell centre - sphere centre
+        std::ptrdiff_t base;    //!< padded index of x = 0 of the row
+        int i0, a, b, i1;
+        scalar dy;              //!< row centre y - sphere centre y
     };
+
+    //- The part of one sphere in one lattice plane, as imprinted: its rows
+    //  and the fractions of its cut cells in row order
+    struct planePart
+    {
+        scalar cx;              //!< sphere centre x
+        scalar dz;              //!< plane centre z - sphere centre z
+        std::vector<rowSpan> rows;
+        std::vector<scalar> cut;
+        vector force, torque;   //!< this part's share of the cell forces
+    };
+
+    //- A sphere's part to imprint in a plane
+    struct planeEntry
+    {
+        label particle;
+        label part;             //!< index into parts_
+        int k;                  //!< unwrapped plane index
+    };
+
 
     // Private Data
 
@@ -86,14 +112,20 @@ private:
         //- Periodic directions
         const FixedList<bool, 3> periodic_;
 
-        //- Cells of each sphere, in the order of the last imprint
-        std::vector<std::vector<cellEntry>> cells_;
+        //- Plane parts of the last imprint: sphere p owns
+        //  [partStart_[p], partStart_[p + 1])
+        std::vector<planePart> parts_;
+        std::vector<label> partStart_;
 
-        //- Cells with a solid contribution in the last imprint
-        std::vector<std::ptrdiff_t> touched_;
+        //- The sphere parts of each plane, in the spheres' order
+        std::vector<std::vector<planeEntry>> planes_;
 
         //- Sum of the fractions per cell (padded index)
         std::vector<double> gammaSum_;
+
+        //- Rows (y + ny z) with solid in the last imprint: only these are
+        //  cleared and normalised
+        std::vector<char> rowUsed_;
 
         //- Statistics of the last imprint
         label nCovered_;
@@ -112,22 +144,40 @@ private:
             const vectorField& omega
         );
 
-        //- Cells of one sphere: fractions, sums of gamma and gamma u_s;
-        //  cells first touched are appended to newCells
+        //- The part of one sphere in unwrapped plane k: rows and cut
+        //  fractions into part, sums of gamma and gamma u_s into the fields
         template<class Real>
-        void imprintSphere
+        void imprintPlane
         (
             const vector& c,
             const scalar r,
             const vector& vp,
             const vector& wp,
-            std::vector<cellEntry>& list,
-            Real* s,
-            std::vector<std::ptrdiff_t>& newCells
+            const int k,
+            planePart& part,
+            Real* s
         );
 
+        //- Clear the used rows of plane kk (before its imprint)
         template<class Real>
-        void gather(vectorField& force, vectorField& torque) const;
+        void clearPlane(const int kk, Real* s);
+
+        //- B and the mean solid velocity in the used rows of plane kk
+        template<class Real>
+        void normalisePlane
+        (
+            const int kk,
+            Real* s,
+            label& nCovered,
+            scalar& volume
+        ) const;
+
+        //- The force and torque of each plane part from the cell forces
+        template<class Real>
+        void partForces(planePart& part) const;
+
+        template<class Real>
+        void gather(vectorField& force, vectorField& torque);
 
 
 public:
@@ -161,7 +211,7 @@ public:
 
         //- Hydrodynamic force and torque (lattice units) on each sphere
         //  of the last imprint from the solver's last step
-        void forces(vectorField& force, vectorField& torque) const;
+        void forces(vectorField& force, vectorField& torque);
 
         //- Cells with solid in the last imprint
         label nCovered() const { return nCovered_; }

@@ -21,17 +21,13 @@ namespace solidFractionModels
 }
 
 
-Foam::scalar Foam::coupling::solidFractionModels::planeCut::cubeBelowPlane
+inline Foam::scalar Foam::coupling::solidFractionModels::planeCut::cubeBelow
 (
     const vector& n,
-    const scalar s
+    const scalar L1,
+    const scalar a
 )
 {
-    // Reflect to positive normals on the unit cube [0,1]^3 and scale so
-    // that c1 + c2 + c3 = 1: sum c_i x_i <= a
-    scalar c1 = std::abs(n.x()), c2 = std::abs(n.y()), c3 = std::abs(n.z());
-    const scalar sum = c1 + c2 + c3;
-    const scalar a = s/sum + 0.5;
     if (a <= 0)
     {
         return 0;
@@ -44,9 +40,10 @@ Foam::scalar Foam::coupling::solidFractionModels::planeCut::cubeBelowPlane
     // Nearly axis-aligned normals: floor the small components (changes the
     // volume by ~1e-7) so that the corner sum below stays well conditioned
     const scalar eps = 1e-7;
-    c1 = std::max(c1/sum, eps);
-    c2 = std::max(c2/sum, eps);
-    c3 = std::max(c3/sum, eps);
+    const scalar inv = 1/L1;
+    const scalar c1 = std::max(std::abs(n.x())*inv, eps);
+    const scalar c2 = std::max(std::abs(n.y())*inv, eps);
+    const scalar c3 = std::max(std::abs(n.z())*inv, eps);
 
     // Inclusion-exclusion over the corners of the cube
     auto cube = [](const scalar x) { return x > 0 ? x*x*x : scalar(0); };
@@ -57,6 +54,17 @@ Foam::scalar Foam::coupling::solidFractionModels::planeCut::cubeBelowPlane
       - cube(a - c1 - c2 - c3);
 
     return std::min(std::max(v/(6*c1*c2*c3), scalar(0)), scalar(1));
+}
+
+
+Foam::scalar Foam::coupling::solidFractionModels::planeCut::cubeBelowPlane
+(
+    const vector& n,
+    const scalar s
+)
+{
+    const scalar L1 = std::abs(n.x()) + std::abs(n.y()) + std::abs(n.z());
+    return cubeBelow(n, L1, s/L1 + 0.5);
 }
 
 
@@ -71,7 +79,10 @@ Foam::scalar Foam::coupling::solidFractionModels::planeCut::partialFraction
     {
         return 1;
     }
-    return cubeBelowPlane(d/r, R - r - 1/(12*R));
+    // The plane's offset scaled by the L1 norm of d (not of the unit
+    // normal): one division for all of it
+    const scalar L1 = std::abs(d.x()) + std::abs(d.y()) + std::abs(d.z());
+    return cubeBelow(d, L1, (R - r - 1/(12*R))*r/L1 + 0.5);
 }
 
 

@@ -39,6 +39,7 @@ SourceFiles
 #include "vector.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include <cmath>
 
 namespace Foam
 {
@@ -85,20 +86,35 @@ public:
     // Member Functions
 
         //- Covered fraction of the unit cell centred at d (cell centre
-        //  minus sphere centre) by a sphere of radius R (lattice units)
+        //  minus sphere centre) by a sphere of radius R (lattice units):
+        //  exactly 1 if the cell's farthest corner is inside, exactly 0 if
+        //  its nearest point is outside, else the model's estimate
         scalar fraction(const vector& d, const scalar R) const
         {
-            const scalar r2 = magSqr(d);
-            const scalar h = 0.8660254037844386;    // sqrt(3)/2
-            if (r2 >= sqr(R + h))
+            scalar near2 = 0, far2 = 0;
+            for (direction a = 0; a < 3; ++a)
+            {
+                const scalar e = std::abs(d[a]);
+                near2 += e > 0.5 ? sqr(e - 0.5) : 0;
+                far2 += sqr(e + 0.5);
+            }
+            const scalar R2 = R*R;
+            if (near2 >= R2)
             {
                 return 0;
             }
-            if (R > h && r2 <= sqr(R - h))
+            if (far2 <= R2)
             {
                 return 1;
             }
-            return partialFraction(d, R);
+            return clippedFraction(d, R);
+        }
+
+        //- The model's estimate clipped to [0, 1]
+        scalar clippedFraction(const vector& d, const scalar R) const
+        {
+            const scalar g = partialFraction(d, R);
+            return g < 0 ? 0 : (g > 1 ? 1 : g);
         }
 
         //- Fraction of a cell that the sphere surface may cut
