@@ -3,7 +3,8 @@
 # The coupled shear cell split by a 'startFrom latestTime' restart (after an
 # odd and after an even number of lattice steps) ends bitwise identical to
 # the unsplit run: fluid populations, particles and contact history; and
-# its relative viscosity is in the range of the dense-suspension laws.
+# its relative viscosity is in the range of the dense-suspension laws. One
+# thread gives the same result as several.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -37,6 +38,21 @@ do
     done
     note "ok: $split (restart at ${times[$k]}) ends bitwise identical: fluid, particles, contacts"
 done
+
+# The same run on one thread: the same populations, particles and contacts
+# (the coupling sums every cell and sphere in a fixed order; only the wall
+# force sums of the fluid's boundary pass are reductions)
+mkdir -p serial
+cp -r full/system full/constant full/0 serial/
+OMP_NUM_THREADS=1 runCase serial || fail "one-thread run failed"
+from() { tail -c +"$(grep -abo '^populations' "$1" | head -1 | cut -d: -f1)" "$1"; }
+cmp -s <(from "full/$final/fluid/state") <(from "serial/$final/fluid/state") \
+    || fail "populations on one thread differ from two"
+for f in particles/state particles/contacts
+do
+    cmp -s "full/$final/$f" "serial/$final/$f" || fail "$f on one thread differs from two"
+done
+note "ok: one thread gives the same populations, particles and contacts as $(nproc)"
 
 # A longer run: eta_r at phi = 0.3 between Krieger-Dougherty (2.75) and
 # Boyer et al. (3.31), each +-25 % (the microstructure needs strain ~1)
