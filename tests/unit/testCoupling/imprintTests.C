@@ -1,0 +1,307 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: the partially saturated cells imprint of spheres
+\*---------------------------------------------------------------------------*/
+
+#include "particleImprint.H"
+#include "LbmSolver.H"
+#include "dictionary.H"
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <cmath>
+#include <random>
+
+using namespace Foam;
+using namespace Foam::lbm;
+using Foam::coupling::particleImprint;
+using Foam::coupling::solidFractionModel;
+
+namespace
+{
+
+const scalar pi = M_PI;
+
+autoPtr<solidFractionModel> model(const word& name)
+{
+    dictionary d;
+    d.add("solidFraction", name);
+    return solidFractionModel::New(d);
+}
+
+// A periodic box with one imprint of the given spheres
+struct imprintCase
+{
+    latticeDomain domain;
+    LbmSolver<D3Q15, double> solver;
+    autoPtr<solidFractionModel> fraction;
+    particleImprint imprint;
+
+    imprintCase(const label n, const word& method, const scalar tau = 0.8)
+    :
+        domain(labelVector(n, n, n), {true, true, true}, {}),
+        solver(domain, {}, {1/tau, 1/tau}, Zero),
+        fraction(model(method)),
+        imprint(solver, *fraction, particleImprint::weighting::NobleTorczynski, tau)
+    {}
+
+    double gammaSum() const
+    {
+        const latticeGrid& g = solver.grid();
+        double sum = 0;
+        for (int z = 0; z < g.nz; ++z)
+        for (int y = 0; y < g.ny; ++y)
+        for (int x = 0; x < g.nx; ++x)
+        {
+            sum += imprint.gammaSum(g.index(x, y, z));
+        }
+        return sum;
+    }
+};
+
+
+vectorField field1(const vector& v) { return vectorField(1, v); }
+scalarField field1(const scalar s) { return scalarField(1, s); }
+
+} // End anonymous namespace
+
+
+// The covered volume of a sphere off the grid against 4/3 pi R^3, for each
+// method; cells wholly inside are exactly 1, wholly outside exactly 0
+TEST(imprint, sphereVolumeByMethod)
+{
+    const scalar R = 4.3;
+    const vector c(11.37, 12.81, 10.23);
+    const scalar V = 4.0/3.0*pi*R*R*R;
+
+    // Relative volume error each method must reach at this radius (measured
+    // 8e-10, 4.9e-5, 1.1e-3, 8.2e-4)
+    const std::vector<std::pair<word, scalar>> methods
+    {
+        {"exact", 1e-8}, {"planeCut", 2e-4}, {"subSampled", 5e-3},
+        {"edgeLength", 5e-3}
+    };
+
+    for (const auto& m : methods)
+    {
+        imprintCase t(24, m.first);
+        t.imprint.imprint(field1(c), field1(R), field1(vector::zero), field1(vector::zero));
+
+        EXPECT_NEAR(t.gammaSum()/V, 1, m.second) << m.first;
+        EXPECT_NEAR(t.imprint.solidVolume()/V, 1, m.second) << m.first;
+
+        const latticeGrid& g = t.solver.grid();
+        for (int z = 0; z < g.nz; ++z)
+        for (int y = 0; y < g.ny; ++y)
+        for (int x = 0; x < g.nx; ++x)
+        {
+            const vector d(x + 0.5 - c.x(), y + 0.5 - c.y(), z + 0.5 - c.z());
+            scalar near2 = 0, far2 = 0;
+            for (direction a = 0; a < 3; ++a)
+            {
+                const scalar e = std::abs(d[a]);
+                near2 += e > 0.5 ? sqr(e - 0.5) : 0;
+                far2 += sqr(e + 0.5);
+            }
+            const double G = t.imprint.gammaSum(g.index(x, y, z));
+            if (far2 <= R*R)
+            {
+                ASSERT_EQ(G, 1.0) << m.first << " inside cell " << x << ' ' << y << ' ' << z;
+            }
+            else if (near2 >= R*R)
+            {
+                ASSERT_EQ(G, 0.0) << m.first << " outside cell " << x << ' ' << y << ' ' << z;
+            }
+            else
+            {
+                ASSERT_GE(G, 0.0);
+                ASSERT_LE(G, 1.0);
+            }
+        }
+    }
+}
+
+
+// A sphere across the periodic corner covers what it covers inside the box
+TEST(imprint, periodicImages)
+{
+    const scalar R = 3.7;
+    // Centres a lattice translation apart, exactly (dyadic fractions)
+    imprintCase inside(20, "planeCut"), corner(20, "planeCut");
+    inside.imprint.imprint(field1(vector(10.25, 10.625, 10.75)), field1(R), field1(vector::zero), field1(vector::zero));
+    corner.imprint.imprint(field1(vector(0.25, 19.625, 0.75)), field1(R), field1(vector::zero), field1(vector::zero));
+
+    EXPECT_NEAR(corner.gammaSum(), inside.gammaSum(), 1e-10*inside.gammaSum());
+    EXPECT_EQ(corner.imprint.nCovered(), inside.imprint.nCovered());
+}
+
+
+// Fully covered cells move with the rigid body: u_s = v + omega x r; B = 1
+TEST(imprint, solidVelocity)
+{
+    const scalar R = 5;
+    const vector c(12.4, 11.7, 12.1), v(0.01, -0.02, 0.005), w(0.003, -0.001, 0.002);
+    imprintCase t(24, "planeCut");
+    t.imprint.imprint(field1(c), field1(R), field1(v), field1(w));
+
+    const latticeGrid& g = t.solver.grid();
+    const std::ptrdiff_t bs = g.blockSize;
+    const double* s = static_cast<const double*>(t.solver.solidData());
+    label nInside = 0;
+    for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+    for (int x = 0; x < g.nx; ++x)
+    {
+        const std::ptrdiff_t idx = g.index(x, y, z);
+        if (t.imprint.gammaSum(idx) != 1.0)
+        {
+            continue;
+        }
+        ++nInside;
+        const vector r(x + 0.5 - c.x(), y + 0.5 - c.y(), z + 0.5 - c.z());
+        const vector us = v + (w ^ r);
+        ASSERT_EQ(s[idx], 1.0);
+        for (direction d = 0; d < 3; ++d)
+        {
+            ASSERT_NEAR(s[(d + 1)*bs + idx], us[d], 1e-15);
+        }
+    }
+    EXPECT_GT(nInside, 200);
+}
+
+
+// Two overlapping spheres share their common cells: the fractions add
+// (B from the clipped sum), a uniform cell force splits between them in
+// proportion to their fractions, and the shares of each cell sum to one
+TEST(imprint, sharedCellsAndForces)
+{
+    vectorField x(2);
+    x[0] = vector(9.2, 10.1, 10.4);
+    x[1] = vector(15.9, 10.3, 10.6);
+    scalarField R(2);
+    R[0] = 3.6;
+    R[1] = 3.2;
+    const vectorField zero(2, Zero);
+
+    imprintCase both(24, "exact"), a(24, "exact"), b(24, "exact");
+    both.imprint.imprint(x, R, zero, zero);
+    a.imprint.imprint(vectorField(1, x[0]), scalarField(1, R[0]), field1(vector::zero), field1(vector::zero));
+    b.imprint.imprint(vectorField(1, x[1]), scalarField(1, R[1]), field1(vector::zero), field1(vector::zero));
+
+    // They overlap (gap -0.1): some cells are shared
+    EXPECT_LT(both.imprint.nCovered(), a.imprint.nCovered() + b.imprint.nCovered());
+    EXPECT_NEAR(both.gammaSum(), a.gammaSum() + b.gammaSum(), 1e-10);
+
+    // A uniform force in every cell
+    const vector f(0.3, -0.2, 0.1);
+    const latticeGrid& g = both.solver.grid();
+    const std::ptrdiff_t bs = g.blockSize;
+    double* F = static_cast<double*>(const_cast<void*>(both.solver.solidForceData()));
+    double covered = 0;
+    for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+    for (int xi = 0; xi < g.nx; ++xi)
+    {
+        const std::ptrdiff_t idx = g.index(xi, y, z);
+        for (direction d = 0; d < 3; ++d)
+        {
+            F[d*bs + idx] = f[d];
+        }
+        covered += both.imprint.gammaSum(idx) > 0;
+    }
+
+    vectorField force, torque;
+    both.imprint.forces(force, torque);
+    ASSERT_EQ(force.size(), 2);
+
+    // Every covered cell hands out its whole force
+    const vector total = force[0] + force[1];
+    for (direction d = 0; d < 3; ++d)
+    {
+        EXPECT_NEAR(total[d], covered*f[d], 1e-10*mag(f)*covered);
+    }
+
+    // Alone, a sphere gets the whole force of each of its cells, and the
+    // torque of those forces about its centre
+    vectorField fa, ta;
+    double* Fa = static_cast<double*>(const_cast<void*>(a.solver.solidForceData()));
+    std::copy(F, F + 3*bs, Fa);
+    a.imprint.forces(fa, ta);
+    vector arm(Zero);
+    for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+    for (int xi = 0; xi < g.nx; ++xi)
+    {
+        if (a.imprint.gammaSum(g.index(xi, y, z)) > 0)
+        {
+            arm += vector(xi + 0.5, y + 0.5, z + 0.5) - x[0];
+        }
+    }
+    const scalar na = a.imprint.nCovered();
+    EXPECT_NEAR(mag(fa[0] - na*f), 0, 1e-12*na*mag(f));
+    EXPECT_NEAR(mag(ta[0] - (arm ^ f)), 0, 1e-12*na*R[0]*mag(f));
+
+    // Shared cells: the pair gets less each than alone, not more in total
+    EXPECT_LT(mag(force[0]), mag(fa[0]));
+}
+
+
+// The imprint and the forces do not depend on the number of threads
+TEST(imprint, threadCountIndependent)
+{
+    const label n = 32;
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> pos(0, n), rad(2.5, 4), vel(-0.01, 0.01);
+    const label nP = 60;
+    vectorField x(nP), v(nP), w(nP);
+    scalarField R(nP);
+    for (label p = 0; p < nP; ++p)
+    {
+        x[p] = vector(pos(gen), pos(gen), pos(gen));
+        R[p] = rad(gen);
+        v[p] = vector(vel(gen), vel(gen), vel(gen));
+        w[p] = 0.1*vector(vel(gen), vel(gen), vel(gen));
+    }
+
+    const int nMax = omp_get_max_threads();
+    std::vector<double> s1;
+    vectorField f1, t1;
+    for (const int nThreads : {1, std::max(nMax, 2)})
+    {
+        omp_set_num_threads(nThreads);
+        imprintCase t(n, "planeCut");
+        t.imprint.imprint(x, R, v, w);
+
+        const latticeGrid& g = t.solver.grid();
+        const std::ptrdiff_t bs = g.blockSize;
+        double* F = static_cast<double*>(const_cast<void*>(t.solver.solidForceData()));
+        for (std::ptrdiff_t i = 0; i < 3*bs; ++i)
+        {
+            F[i] = std::sin(0.37*i);
+        }
+        vectorField f, tq;
+        t.imprint.forces(f, tq);
+
+        const double* s = static_cast<const double*>(t.solver.solidData());
+        if (s1.empty())
+        {
+            s1.assign(s, s + 4*bs);
+            f1 = f;
+            t1 = tq;
+        }
+        else
+        {
+            EXPECT_TRUE(std::equal(s1.begin(), s1.end(), s)) << "solid fields";
+            for (label p = 0; p < nP; ++p)
+            {
+                for (direction d = 0; d < 3; ++d)
+                {
+                    ASSERT_EQ(f[p][d], f1[p][d]) << "force of sphere " << p;
+                    ASSERT_EQ(tq[p][d], t1[p][d]) << "torque of sphere " << p;
+                }
+            }
+        }
+    }
+    omp_set_num_threads(nMax);
+}
+
+
+// ************************************************************************* //
