@@ -122,21 +122,23 @@ void Foam::coupling::particleImprint::imprintPlane
     const scalar r,
     const vector& vp,
     const vector& wp,
-    const int k,
     planePart& part,
+    planeData& plane,
     Real* s
 )
 {
     const lbm::latticeGrid& g = solver_.grid();
     const std::ptrdiff_t bs = g.blockSize;
     const int n[3] = {g.nx, g.ny, g.nz};
+    const int k = part.k;
     const int kk = periodic_[2] ? wrapIndex(k, n[2]) : k;
 
-    part.rows.clear();
-    part.cut.clear();
     part.cx = c.x();
     const scalar dz = k + 0.5 - c.z();
     part.dz = dz;
+    part.row0 = plane.rows.size();
+    part.row1 = part.row0;
+    part.cut0 = plane.cut.size();
 
     // Squared distances to the nearest and farthest points of the cells
     // add up per axis: rows and runs from the y and z parts
@@ -148,6 +150,8 @@ void Foam::coupling::particleImprint::imprintPlane
     {
         return;
     }
+    std::vector<rowSpan>& rows = plane.rows;
+    std::vector<scalar>& cutList = plane.cut;
     const scalar ry = std::sqrt(R2 - nz2);
 
     const int j0 = int(std::floor(c.y() - ry));
@@ -203,7 +207,7 @@ void Foam::coupling::particleImprint::imprintPlane
         }
 
         const std::ptrdiff_t base = g.index(0, jj, kk);
-        part.rows.push_back({base, i0, a, b, i1, dy});
+        rows.push_back({base, i0, a, b, i1, dy});
         rowUsed_[jj + std::ptrdiff_t(n[1])*kk] = 1;
 
         // u_s = v + omega x (rx, dy, dz): x part constant along the row
@@ -229,7 +233,7 @@ void Foam::coupling::particleImprint::imprintPlane
         {
             const scalar gamma =
                 fraction_.clippedFraction(vector(i + 0.5 - cx, dy, dz), r);
-            part.cut.push_back(gamma);
+            cutList.push_back(gamma);
             if (gamma > 0)
             {
                 add(i, ii, gamma);
@@ -244,6 +248,7 @@ void Foam::coupling::particleImprint::imprintPlane
         );
         forRun(b + 1, i1, n[0], periodic_[0], addCut);
     }
+    part.row1 = rows.size();
 }
 
 
@@ -262,9 +267,13 @@ void Foam::coupling::particleImprint::imprintAll
     Real* s = static_cast<Real*>(solver_.solidData());
 
     // The planes each sphere overlaps, and its parts there
+    planes_.resize(nz);
+    for (planeData& pl : planes_)
+    {
+        pl.parts.clear();
+    }
     partStart_.resize(nP + 1);
     partStart_[0] = 0;
-    std::vector<int> kStart(nP);
     for (label p = 0; p < nP; ++p)
     {
         int k0 = int(std::floor(x[p].z() - R[p]));
@@ -274,25 +283,16 @@ void Foam::coupling::particleImprint::imprintAll
             k0 = std::max(k0, 0);
             k1 = std::min(k1, nz - 1);
         }
-        kStart[p] = k0;
-        partStart_[p + 1] = partStart_[p] + std::max(0, k1 - k0 + 1);
-    }
-    parts_.resize(partStart_[nP]);
-
-    planes_.resize(nz);
-    for (auto& pl : planes_)
-    {
-        pl.clear();
-    }
-    for (label p = 0; p < nP; ++p)
-    {
-        for (label q = partStart_[p]; q < partStart_[p + 1]; ++q)
+        label q = partStart_[p];
+        for (int k = k0; k <= k1; ++k, ++q)
         {
-            const int k = kStart[p] + int(q - partStart_[p]);
             const int kk = periodic_[2] ? wrapIndex(k, nz) : k;
-            planes_[kk].push_back({p, q, k});
+            planes_[kk].parts.push_back({p, q, k, 0, 0, 0, 0, 0});
         }
+        partStart_[p + 1] = q;
     }
+    partForce_.resize(partStart_[nP]);
+    partTorque_.resize(partStart_[nP]);
 
     // Each plane by one thread: cleared, imprinted sphere by sphere in
     // their order, normalised
@@ -302,14 +302,14 @@ void Foam::coupling::particleImprint::imprintAll
     #pragma omp parallel for schedule(dynamic) reduction(+:nCovered, volume)
     for (int kk = 0; kk < nz; ++kk)
     {
+        planeData& plane = planes_[kk];
+        plane.rows.clear();
+        plane.cut.clear();
         clearPlane<Real>(kk, s);
-        for (const planeEntry& e : planes_[kk])
+        for (planePart& part : plane.parts)
         {
-            const label p = e.particle;
-            imprintPlane<Real>
-            (
-                x[p], R[p], v[p], omega[p], e.k, parts_[e.part], s
-            );
+            const label p = part.particle;
+            imprintPlane<Real>(x[p], R[p], v[p], omega[p], part, plane, s);
         }
         normalisePlane<Real>(kk, s, nCovered, volume);
     }
@@ -320,7 +320,11 @@ void Foam::coupling::particleImprint::imprintAll
 
 
 template<class Real>
-void Foam::coupling::particleImprint::partForces(planePart& part) const
+void Foam::coupling::particleImprint::partForces
+(
+    const planePart& part,
+    const planeData& plane
+)
 {
     const lbm::latticeGrid& g = solver_.grid();
     const std::ptrdiff_t bs = g.blockSize;
@@ -330,13 +334,15 @@ void Foam::coupling::particleImprint::partForces(planePart& part) const
     const double* __restrict__ G = gammaSum_.data();
 
     const scalar dz = part.dz, cx = part.cx;
-    const scalar* cut = part.cut.data();
+    const scalar* cut = plane.cut.data() + part.cut0;
+    const rowSpan* rows = plane.rows.data();
     vector fp(Zero), tp(Zero);
 
     // The kernel has streamed the whole lattice since it wrote these
     // forces: fetch all rows at once rather than miss row after row
-    for (const rowSpan& row : part.rows)
+    for (label r = part.row0; r < part.row1; ++r)
     {
+        const rowSpan& row = rows[r];
         const int lo = px ? wrapIndex(row.i0, nx) : row.i0;
         const int hi = px ? wrapIndex(row.i1, nx) : row.i1;
         for (const int i : {lo, hi})
@@ -349,8 +355,9 @@ void Foam::coupling::particleImprint::partForces(planePart& part) const
         }
     }
 
-    for (const rowSpan& row : part.rows)
+    for (label r = part.row0; r < part.row1; ++r)
     {
+        const rowSpan& row = rows[r];
         const scalar dy = row.dy;
         auto take = [&](const int i, const int ii, const scalar gamma)
         {
@@ -378,8 +385,8 @@ void Foam::coupling::particleImprint::partForces(planePart& part) const
         forRun(row.b + 1, row.i1, nx, px, takeCut);
     }
 
-    part.force = fp;
-    part.torque = tp;
+    partForce_[part.slot] = fp;
+    partTorque_[part.slot] = tp;
 }
 
 
@@ -396,9 +403,9 @@ void Foam::coupling::particleImprint::gather
     #pragma omp parallel for schedule(dynamic)
     for (int kk = 0; kk < nz; ++kk)
     {
-        for (const planeEntry& e : planes_[kk])
+        for (const planePart& part : planes_[kk].parts)
         {
-            partForces<Real>(parts_[e.part]);
+            partForces<Real>(part, planes_[kk]);
         }
     }
 
@@ -412,8 +419,8 @@ void Foam::coupling::particleImprint::gather
         vector fp(Zero), tp(Zero);
         for (label q = partStart_[p]; q < partStart_[p + 1]; ++q)
         {
-            fp += parts_[q].force;
-            tp += parts_[q].torque;
+            fp += partForce_[q];
+            tp += partTorque_[q];
         }
         force[p] = fp;
         torque[p] = tp;
@@ -436,9 +443,10 @@ Foam::coupling::particleImprint::particleImprint
     weighting_(w),
     tau_(tau),
     periodic_(solver.domain().periodic()),
-    parts_(),
-    partStart_(1, 0),
     planes_(),
+    partStart_(1, 0),
+    partForce_(),
+    partTorque_(),
     gammaSum_(),
     rowUsed_(std::size_t(solver.grid().ny)*solver.grid().nz, 0),
     nCovered_(0),

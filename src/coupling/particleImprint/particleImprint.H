@@ -77,23 +77,26 @@ private:
         scalar dy;              //!< row centre y - sphere centre y
     };
 
-    //- The part of one sphere in one lattice plane, as imprinted: its rows
-    //  and the fractions of its cut cells in row order
+    //- The part of one sphere in one lattice plane: its rows and the
+    //  fractions of its cut cells (in row order) are stored in the plane's
+    //  arrays, which its thread writes and reads front to back
     struct planePart
     {
+        label particle;
+        label slot;             //!< index of the part's force and torque
+        int k;                  //!< unwrapped plane index
         scalar cx;              //!< sphere centre x
         scalar dz;              //!< plane centre z - sphere centre z
-        std::vector<rowSpan> rows;
-        std::vector<scalar> cut;
-        vector force, torque;   //!< this part's share of the cell forces
+        label row0, row1;       //!< its rows [row0, row1) of the plane
+        label cut0;             //!< its first cut fraction in the plane
     };
 
-    //- A sphere's part to imprint in a plane
-    struct planeEntry
+    //- One lattice plane: the sphere parts in it, in the spheres' order
+    struct planeData
     {
-        label particle;
-        label part;             //!< index into parts_
-        int k;                  //!< unwrapped plane index
+        std::vector<planePart> parts;
+        std::vector<rowSpan> rows;
+        std::vector<scalar> cut;
     };
 
 
@@ -112,13 +115,14 @@ private:
         //- Periodic directions
         const FixedList<bool, 3> periodic_;
 
-        //- Plane parts of the last imprint: sphere p owns
-        //  [partStart_[p], partStart_[p + 1])
-        std::vector<planePart> parts_;
-        std::vector<label> partStart_;
+        //- The planes of the last imprint
+        std::vector<planeData> planes_;
 
-        //- The sphere parts of each plane, in the spheres' order
-        std::vector<std::vector<planeEntry>> planes_;
+        //- Force and torque of each sphere part: sphere p owns the slots
+        //  [partStart_[p], partStart_[p + 1]), one per plane it overlaps
+        std::vector<label> partStart_;
+        std::vector<vector> partForce_;
+        std::vector<vector> partTorque_;
 
         //- Sum of the fractions per cell (padded index)
         std::vector<double> gammaSum_;
@@ -144,8 +148,9 @@ private:
             const vectorField& omega
         );
 
-        //- The part of one sphere in unwrapped plane k: rows and cut
-        //  fractions into part, sums of gamma and gamma u_s into the fields
+        //- The part of one sphere in its plane: rows and cut fractions
+        //  appended to the plane's, sums of gamma and gamma u_s into the
+        //  solid fields
         template<class Real>
         void imprintPlane
         (
@@ -153,8 +158,8 @@ private:
             const scalar r,
             const vector& vp,
             const vector& wp,
-            const int k,
             planePart& part,
+            planeData& plane,
             Real* s
         );
 
@@ -172,9 +177,9 @@ private:
             scalar& volume
         ) const;
 
-        //- The force and torque of each plane part from the cell forces
+        //- The force and torque of a plane part from the cell forces
         template<class Real>
-        void partForces(planePart& part) const;
+        void partForces(const planePart& part, const planeData& plane);
 
         template<class Real>
         void gather(vectorField& force, vectorField& torque);

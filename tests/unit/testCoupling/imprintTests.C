@@ -66,18 +66,20 @@ scalarField field1(const scalar s) { return scalarField(1, s); }
 
 // The covered volume of a sphere off the grid against 4/3 pi R^3, for each
 // method; cells wholly inside are exactly 1, wholly outside exactly 0
+// (centres off the grid, on a lattice node and on a cell centre)
 TEST(imprint, sphereVolumeByMethod)
 {
+  for (const vector& c : {vector(11.37, 12.81, 10.23), vector(12, 12, 12), vector(12.5, 12.5, 12.5)})
+  {
     const scalar R = 4.3;
-    const vector c(11.37, 12.81, 10.23);
     const scalar V = 4.0/3.0*pi*R*R*R;
 
-    // Relative volume error each method must reach at this radius (measured
-    // 8e-10, 4.9e-5, 1.1e-3, 8.2e-4)
+    // Relative volume error each method must reach at this radius (largest
+    // of the three centres measured: 1.1e-9, 7.4e-4, 2.5e-3, 2.6e-2)
     const std::vector<std::pair<word, scalar>> methods
     {
-        {"exact", 1e-8}, {"planeCut", 2e-4}, {"subSampled", 5e-3},
-        {"edgeLength", 5e-3}
+        {"exact", 1e-8}, {"planeCut", 1.5e-3}, {"subSampled", 5e-3},
+        {"edgeLength", 4e-2}
     };
 
     for (const auto& m : methods)
@@ -85,8 +87,8 @@ TEST(imprint, sphereVolumeByMethod)
         imprintCase t(24, m.first);
         t.imprint.imprint(field1(c), field1(R), field1(vector::zero), field1(vector::zero));
 
-        EXPECT_NEAR(t.gammaSum()/V, 1, m.second) << m.first;
-        EXPECT_NEAR(t.imprint.solidVolume()/V, 1, m.second) << m.first;
+        EXPECT_NEAR(t.gammaSum()/V, 1, m.second) << m.first << " centre " << c.x() << " " << c.y() << " " << c.z();
+        EXPECT_NEAR(t.imprint.solidVolume()/V, 1, m.second) << m.first << " centre " << c.x() << " " << c.y() << " " << c.z();
 
         const latticeGrid& g = t.solver.grid();
         for (int z = 0; z < g.nz; ++z)
@@ -115,6 +117,35 @@ TEST(imprint, sphereVolumeByMethod)
                 ASSERT_GE(G, 0.0);
                 ASSERT_LE(G, 1.0);
             }
+        }
+    }
+  }
+}
+
+
+// Cell by cell, the cheap methods against the exact volume (largest
+// differences measured: planeCut 0.012, subSampled 0.071, edgeLength 0.27)
+TEST(imprint, cellFractionsAgainstExact)
+{
+    const scalar R = 3.97;
+    for (const vector& c : {vector(8, 8, 8), vector(8.31, 7.62, 8.09)})
+    {
+        imprintCase ex(16, "exact");
+        ex.imprint.imprint(field1(c), field1(R), field1(vector::zero), field1(vector::zero));
+        for (const auto& m : {std::pair<word, scalar>("planeCut", 2e-2), {"subSampled", 0.1}, {"edgeLength", 0.3}})
+        {
+            imprintCase t(16, m.first);
+            t.imprint.imprint(field1(c), field1(R), field1(vector::zero), field1(vector::zero));
+            const latticeGrid& g = t.solver.grid();
+            scalar maxDiff = 0;
+            for (int z = 0; z < g.nz; ++z)
+            for (int y = 0; y < g.ny; ++y)
+            for (int x = 0; x < g.nx; ++x)
+            {
+                const std::ptrdiff_t idx = g.index(x, y, z);
+                maxDiff = max(maxDiff, mag(t.imprint.gammaSum(idx) - ex.imprint.gammaSum(idx)));
+            }
+            EXPECT_LT(maxDiff, m.second) << m.first << " centre " << c.x() << " " << c.y() << " " << c.z();
         }
     }
 }
