@@ -152,8 +152,52 @@ void Foam::coupling::particleImprint::imprintPlane
     }
     std::vector<rowSpan>& rows = plane.rows;
     std::vector<scalar>& cutList = plane.cut;
-    const scalar ry = std::sqrt(R2 - nz2);
 
+    // gamma and gamma u_s into cells [lo, hi] of a row, gamma(i) in order;
+    // u_s = v + omega x (rx, dy, dz)
+    double* __restrict__ G = gammaSum_.data();
+    Real* __restrict__ sx = s + bs;
+    Real* __restrict__ sy = s + 2*bs;
+    Real* __restrict__ sz = s + 3*bs;
+    const scalar cx = c.x();
+    auto addRun = [&]
+    (
+        const int lo,
+        const int hi,
+        const std::ptrdiff_t base,
+        const scalar dy,
+        auto gammaOf
+    )
+    {
+        const scalar usx = vp.x() + wp.y()*dz - wp.z()*dy;
+        const scalar usy0 = vp.y() - wp.x()*dz;
+        const scalar usz0 = vp.z() + wp.x()*dy;
+        const scalar wy = wp.y(), wz = wp.z();
+        forRun
+        (
+            lo, hi, n[0], periodic_[0],
+            [&](const int i, const int ii)
+            {
+                const scalar gi = gammaOf(i);
+                if (gi > 0)
+                {
+                    const std::ptrdiff_t idx = base + ii;
+                    const scalar rx = i + 0.5 - cx;
+                    G[idx] += gi;
+                    sx[idx] += Real(gi*usx);
+                    sy[idx] += Real(gi*(usy0 + wz*rx));
+                    sz[idx] += Real(gi*(usz0 - wy*rx));
+                }
+            }
+        );
+    };
+    const scalar ry = std::sqrt(R2 - nz2);
+    std::vector<scalar>& xCut = plane.x;
+    std::vector<scalar>& yCut = plane.y;
+    xCut.clear();
+    yCut.clear();
+
+    // 1. The rows: spans, fully covered runs imprinted, cut cells listed
     const int j0 = int(std::floor(c.y() - ry));
     const int j1 = int(std::floor(c.y() + ry));
     for (int j = j0; j <= j1; ++j)
@@ -207,46 +251,48 @@ void Foam::coupling::particleImprint::imprintPlane
         }
 
         const std::ptrdiff_t base = g.index(0, jj, kk);
-        rows.push_back({base, i0, a, b, i1, dy});
+        rows.emplace_back();
+        {
+            // Member by member: a braced temporary is built on the stack
+            // and copied with one wide load, which stalls store forwarding
+            rowSpan& rs = rows.back();
+            rs.base = base;
+            rs.i0 = i0;
+            rs.a = a;
+            rs.b = b;
+            rs.i1 = i1;
+            rs.dy = dy;
+        }
         rowUsed_[jj + std::ptrdiff_t(n[1])*kk] = 1;
 
-        // u_s = v + omega x (rx, dy, dz): x part constant along the row
-        const scalar usx = vp.x() + wp.y()*dz - wp.z()*dy;
-        const scalar usy0 = vp.y() - wp.x()*dz;
-        const scalar usz0 = vp.z() + wp.x()*dy;
-        const scalar wy = wp.y(), wz = wp.z(), cx = c.x();
-
-        double* __restrict__ G = gammaSum_.data() + base;
-        Real* __restrict__ sx = s + bs + base;
-        Real* __restrict__ sy = s + 2*bs + base;
-        Real* __restrict__ sz = s + 3*bs + base;
-
-        auto add = [&](const int i, const int ii, const scalar gamma)
+        for (int i = i0; i < a; ++i)
         {
-            const scalar rx = i + 0.5 - cx;
-            G[ii] += gamma;
-            sx[ii] += Real(gamma*usx);
-            sy[ii] += Real(gamma*(usy0 + wz*rx));
-            sz[ii] += Real(gamma*(usz0 - wy*rx));
-        };
-        auto addCut = [&](const int i, const int ii)
+            xCut.push_back(i + 0.5 - c.x());
+            yCut.push_back(dy);
+        }
+        for (int i = b + 1; i <= i1; ++i)
         {
-            const scalar gamma =
-                fraction_.clippedFraction(vector(i + 0.5 - cx, dy, dz), r);
-            cutList.push_back(gamma);
-            if (gamma > 0)
-            {
-                add(i, ii, gamma);
-            }
-        };
+            xCut.push_back(i + 0.5 - c.x());
+            yCut.push_back(dy);
+        }
 
-        forRun(i0, a - 1, n[0], periodic_[0], addCut);
-        forRun
-        (
-            a, b, n[0], periodic_[0],
-            [&](const int i, const int ii) { add(i, ii, 1); }
-        );
-        forRun(b + 1, i1, n[0], periodic_[0], addCut);
+        addRun(a, b, base, dy, [](const int) { return scalar(1); });
+    }
+
+    // 2. The cut cells' fractions, all at once, then imprinted
+    const label first = cutList.size();
+    cutList.resize(first + xCut.size());
+    const scalar* gamma = cutList.data() + first;
+    fraction_.planeFractions
+    (
+        xCut.data(), yCut.data(), xCut.size(), dz, r, cutList.data() + first
+    );
+    for (label q = part.row0; q < label(rows.size()); ++q)
+    {
+        const rowSpan& row = rows[q];
+        auto next = [&](const int) { return *gamma++; };
+        addRun(row.i0, row.a - 1, row.base, row.dy, next);
+        addRun(row.b + 1, row.i1, row.base, row.dy, next);
     }
     part.row1 = rows.size();
 }

@@ -97,6 +97,7 @@ private:
         std::vector<planePart> parts;
         std::vector<rowSpan> rows;
         std::vector<scalar> cut;
+        std::vector<scalar> x, y;   //!< scratch: offsets of a part's cut cells
     };
 
 

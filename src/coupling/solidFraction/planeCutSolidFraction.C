@@ -86,4 +86,49 @@ Foam::scalar Foam::coupling::solidFractionModels::planeCut::partialFraction
 }
 
 
+void Foam::coupling::solidFractionModels::planeCut::planeFractions
+(
+    const scalar* __restrict__ x,
+    const scalar* __restrict__ y,
+    const label n,
+    const scalar z,
+    const scalar R,
+    scalar* __restrict__ gamma
+) const
+{
+    const scalar sagitta = 1/(12*R);
+    const scalar z2 = z*z;
+    const scalar cz = std::abs(z);
+    const scalar eps = 1e-7;
+
+    // The same arithmetic as partialFraction and cubeBelow, with the
+    // branches as selections
+    #pragma omp simd
+    for (label m = 0; m < n; ++m)
+    {
+        const scalar ax = std::abs(x[m]);
+        const scalar cy = std::abs(y[m]);
+        const scalar r = std::sqrt(x[m]*x[m] + y[m]*y[m] + z2);
+        const scalar L1 = ax + cy + cz;
+        const scalar a = (R - r - sagitta)*r/L1 + 0.5;
+
+        const scalar inv = 1/L1;
+        const scalar c1 = std::max(ax*inv, eps);
+        const scalar c2 = std::max(cy*inv, eps);
+        const scalar c3 = std::max(cz*inv, eps);
+        auto cube = [](const scalar t) { const scalar u = std::max(t, scalar(0)); return u*u*u; };
+        const scalar v =
+            cube(a)
+          - cube(a - c1) - cube(a - c2) - cube(a - c3)
+          + cube(a - c1 - c2) + cube(a - c1 - c3) + cube(a - c2 - c3)
+          - cube(a - c1 - c2 - c3);
+        scalar g = std::min(std::max(v/(6*c1*c2*c3), scalar(0)), scalar(1));
+        g = a <= 0 ? scalar(0) : g;
+        g = a >= 1 ? scalar(1) : g;
+        g = r < SMALL ? scalar(1) : g;
+        gamma[m] = g;
+    }
+}
+
+
 // ************************************************************************* //

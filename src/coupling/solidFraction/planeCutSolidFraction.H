@@ -56,6 +56,17 @@ public:
     );
 
     virtual scalar partialFraction(const vector& d, const scalar R) const;
+
+    //- Branch-free and vectorised over the cells
+    virtual void planeFractions
+    (
+        const scalar* x,
+        const scalar* y,
+        const label n,
+        const scalar z,
+        const scalar R,
+        scalar* gamma
+    ) const;
 };
 
 } // End namespace solidFractionModels

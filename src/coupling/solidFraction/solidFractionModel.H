@@ -119,6 +119,25 @@ public:
 
         //- Fraction of a cell that the sphere surface may cut
         virtual scalar partialFraction(const vector& d, const scalar R) const = 0;
+
+        //- clippedFraction of the n cells of a plane centred at (x[m], y[m],
+        //  z) from the sphere centre, into gamma; one call per plane keeps
+        //  the per-cell work in a loop the compiler can vectorise
+        virtual void planeFractions
+        (
+            const scalar* x,
+            const scalar* y,
+            const label n,
+            const scalar z,
+            const scalar R,
+            scalar* gamma
+        ) const
+        {
+            for (label m = 0; m < n; ++m)
+            {
+                gamma[m] = clippedFraction(vector(x[m], y[m], z), R);
+            }
+        }
 };
 
 
