@@ -46,11 +46,16 @@ Foam::functionObjects::hydrodynamicForces::hydrodynamicForces
 )
 :
     timeFunctionObject(name, runTime),
-    writeFile(runTime, name, name, dict),
+    writeFile(runTime, name, name, dict, !functionObject::postProcess),
     moduleName_("coupling"),
-    force_(Zero), torque_(Zero), U_(Zero), v_(Zero), omega_(Zero), x_(Zero)
+    force_(Zero), torque_(Zero), U_(Zero), v_(Zero), omega_(Zero), x_(Zero),
+    warnedPostProcess_(false)
 {
     read(dict);
+    if (functionObject::postProcess)
+    {
+        return;     // nothing to measure, no file (see execute)
+    }
     OFstream& os = file();
     writeHeader(os, "Hydrodynamic forces of module " + moduleName_);
     writeCommented(os, "Time");
@@ -111,6 +116,22 @@ bool Foam::functionObjects::hydrodynamicForces::read(const dictionary& dict)
 
 bool Foam::functionObjects::hydrodynamicForces::execute()
 {
+    // The forces and the covered fractions exist only while the coupling
+    // steps; written states hold neither
+    if (functionObject::postProcess)
+    {
+        if (!warnedPostProcess_)
+        {
+            WarningInFunction
+                << type() << " " << name() << ": hydrodynamic forces are "
+                << "measured during the run only (they come from the "
+                << "collision of each step); nothing written with "
+                << "-postProcess" << endl;
+            warnedPostProcess_ = true;
+        }
+        return true;
+    }
+
     const lbmDemCoupling& c = coupling();
     force_ = sum(c.hydrodynamicForce());
     torque_ = sum(c.hydrodynamicTorque());
@@ -127,6 +148,11 @@ bool Foam::functionObjects::hydrodynamicForces::execute()
 
 bool Foam::functionObjects::hydrodynamicForces::write()
 {
+    if (functionObject::postProcess)
+    {
+        return true;
+    }
+
     OFstream& os = file();
     writeCurrentTime(os);
     for (const vector* v : {&force_, &torque_, &U_, &v_, &omega_, &x_})

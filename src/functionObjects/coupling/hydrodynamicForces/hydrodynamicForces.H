@@ -16,6 +16,10 @@ Description
     velocity and angular velocity. With one particle (a sphere in a
     periodic array) these give its drag coefficient and torque directly.
 
+    The forces come from the collision of each step: with -postProcess
+    (which reads written states and takes no step) the object warns and
+    writes nothing.
+
     Output: postProcessing/<name>/<startTime>/<name>.dat with columns
     \verbatim
     # Time  Fx Fy Fz (N)  Tx Ty Tz (N m)  Ux Uy Uz (m/s)
@@ -75,6 +79,9 @@ class hydrodynamicForces
         word moduleName_;
 
         vector force_, torque_, U_, v_, omega_, x_;
+
+        //- Told the user once that -postProcess cannot measure forces
+        bool warnedPostProcess_;
 
 
     // Private Member Functions
