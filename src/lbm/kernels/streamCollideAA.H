@@ -242,6 +242,14 @@ void streamCollideAA
                 const Real gP = Solid ? Real(1) - Real(0.5)*oP : sP;
                 const Real gM = Solid ? Real(1) - Real(0.5)*oM : sM;
 
+                // The solid operator folded into the weights of the pair
+                // sums and differences: hs = hP S + (oP - B) e^s + B e^s(u_s),
+                // hd = (hM - B) D + (oM + B) e^a + B rho w c.u_s
+                const Real oPs = Solid ? oP - B : oP;
+                const Real hMs = Solid ? hM - B : hM;
+                const Real oMs = Solid ? oM + B : oM;
+                const Real Brho = Solid ? B*rho : Real(0);
+
                 Real f0Out =
                     Real(2)*hP*f0 + oP*Real(L::w[0])*e0
                   - (Forced ? gP*Real(L::w[0])*uF : Real(0));
@@ -250,9 +258,6 @@ void streamCollideAA
                     f0Out += B*Real(L::w[0])*(e0s - e0);
                 }
                 p[0][x] = f0Out;
-
-                // Momentum the solid operator exchanges, sum_k c_k m_k
-                Real mx = 0, my = 0, mz = 0;
 
                 #pragma GCC unroll 16
                 for (int k = 1; k <= nP; ++k)
@@ -271,8 +276,8 @@ void streamCollideAA
                     const Real es = w*e0 + Real(0.5)*wr*cu*cu;
                     const Real ea = wr*cu;
 
-                    Real hs = hP*S[k] + oP*es;
-                    Real hd = hM*D[k] + oM*ea;
+                    Real hs = hP*S[k] + oPs*es;
+                    Real hd = hMs*D[k] + oMs*ea;
 
                     if (Forced)
                     {
@@ -297,14 +302,9 @@ void streamCollideAA
                               + cTimes(L::c[i][2], vz)
                             );
                         const Real ess = w*e0s + Real(0.5)*wr*cv*cv;
-                        const Real m = ea + wr*cv - D[k];
 
-                        hs += B*(ess - es);
-                        hd += B*m;
-
-                        mx += cTimes(L::c[i][0], m);
-                        my += cTimes(L::c[i][1], m);
-                        mz += cTimes(L::c[i][2], m);
+                        hs += B*ess;
+                        hd += Brho*w*cv;
                     }
 
                     // f*_i = hs + hd, f*_opp(i) = hs - hd
@@ -322,10 +322,14 @@ void streamCollideAA
 
                 if (Solid && B > Real(0))
                 {
-                    // Fluid gains 2 B sum_k c_k m_k; the solid the opposite
-                    sFx[x] = Real(-2)*B*mx;
-                    sFy[x] = Real(-2)*B*my;
-                    sFz[x] = Real(-2)*B*mz;
+                    // The fluid gains 2 B sum_k c_k m_k, m_k = e^a_k +
+                    // rho w_k c_k.u_s - D_k, the solid the opposite; by the
+                    // lattice's isotropy (sum_k w_k c_k c_k = I/6 over the
+                    // pairs) sum_k c_k m_k = (rho u_s - j)/2 + F/4
+                    const Real q = Forced ? Real(0.25) : Real(0);
+                    sFx[x] = Real(-2)*B*(Real(0.5)*(rho*vx - jx) + q*Fx);
+                    sFy[x] = Real(-2)*B*(Real(0.5)*(rho*vy - jy) + q*Fy);
+                    sFz[x] = Real(-2)*B*(Real(0.5)*(rho*vz - jz) + q*Fz);
                 }
 
                 if (Stats)
