@@ -4,32 +4,13 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleVtkWriter.H"
+#include "vtkFileWriterTemplates.H"
 
-#include <vtkSmartPointer.h>
 #include <vtkPolyData.h>
 #include <vtkPoints.h>
 #include <vtkCellArray.h>
-#include <vtkDoubleArray.h>
 #include <vtkPointData.h>
-#include <vtkFieldData.h>
 #include <vtkXMLPolyDataWriter.h>
-
-#include <sys/stat.h>
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::dem::particleVtkWriter::particleVtkWriter
-(
-    const std::string& dir,
-    const std::string& name,
-    const double startTime
-)
-:
-    dir_(dir),
-    name_(name),
-    series_(dir + "/" + name + ".vtp.series", startTime)
-{}
-
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -42,10 +23,6 @@ std::string Foam::dem::particleVtkWriter::write
     const std::vector<field>& fields
 )
 {
-    ::mkdir(dir_.c_str(), 0755);
-
-    const std::string fileName = name_ + "_" + timeName + ".vtp";
-
     auto pts = vtkSmartPointer<vtkPoints>::New();
     pts->SetDataTypeToDouble();
     pts->SetNumberOfPoints(n);
@@ -64,41 +41,9 @@ std::string Foam::dem::particleVtkWriter::write
     auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(pts);
     poly->SetVerts(verts);
+    addFields(poly->GetPointData(), fields, n);
 
-    for (const field& fld : fields)
-    {
-        auto arr = vtkSmartPointer<vtkDoubleArray>::New();
-        arr->SetName(fld.name.c_str());
-        arr->SetNumberOfComponents(fld.nComponents);
-        arr->SetNumberOfTuples(n);
-        double* dst = arr->GetPointer(0);
-        const long len = n*fld.nComponents;
-        for (long i = 0; i < len; ++i)
-        {
-            dst[i] = fld.data[i];
-        }
-        poly->GetPointData()->AddArray(arr);
-    }
-
-    auto timeValue = vtkSmartPointer<vtkDoubleArray>::New();
-    timeValue->SetName("TimeValue");
-    timeValue->SetNumberOfTuples(1);
-    timeValue->SetValue(0, time);
-    poly->GetFieldData()->AddArray(timeValue);
-
-    auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetFileName((dir_ + "/" + fileName).c_str());
-    writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1)
-    {
-        return std::string();
-    }
-
-    series_.add(fileName, time);
-
-    return dir_ + "/" + fileName;
+    return writeTime<vtkXMLPolyDataWriter>(poly.Get(), timeName, time);
 }
 
 

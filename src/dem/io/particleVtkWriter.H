@@ -24,9 +24,7 @@ SourceFiles
 #ifndef particleVtkWriter_H
 #define particleVtkWriter_H
 
-#include "vtkSeriesFile.H"
-#include <string>
-#include <vector>
+#include "vtkFileWriter.H"
 
 namespace Foam
 {
@@ -38,27 +36,9 @@ namespace dem
 \*---------------------------------------------------------------------------*/
 
 class particleVtkWriter
+:
+    public vtkFileWriter
 {
-public:
-
-    //- A named point field: 1 (scalar) or 3 (vector) components per point
-    struct field
-    {
-        std::string name;
-        int nComponents;
-        const double* data;
-    };
-
-
-private:
-
-    std::string dir_;
-    std::string name_;
-
-    //- The time series of the files written
-    vtkSeriesFile series_;
-
-
 public:
 
     //- Construct for a directory and base name; keeps the entries of an
@@ -68,7 +48,10 @@ public:
         const std::string& dir,
         const std::string& name,
         const double startTime
-    );
+    )
+    :
+        vtkFileWriter(dir, name, "vtp", startTime)
+    {}
 
     //- Write one time: n points (x y z interleaved) with point fields;
     //  returns the file written (empty on failure)
@@ -80,8 +63,6 @@ public:
         const double* points,
         const std::vector<field>& fields
     );
-
-    const std::string& seriesFile() const { return series_.file(); }
 };
 
 

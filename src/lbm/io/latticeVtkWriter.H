@@ -22,9 +22,7 @@ SourceFiles
 #ifndef latticeVtkWriter_H
 #define latticeVtkWriter_H
 
-#include "vtkSeriesFile.H"
-#include <string>
-#include <vector>
+#include "vtkFileWriter.H"
 
 namespace Foam
 {
@@ -36,30 +34,9 @@ namespace lbm
 \*---------------------------------------------------------------------------*/
 
 class latticeVtkWriter
+:
+    public vtkFileWriter
 {
-public:
-
-    //- A named cell field: 1 (scalar) or 3 (vector) components per cell
-    struct field
-    {
-        std::string name;
-        int nComponents;
-        const double* data;
-    };
-
-
-private:
-
-    //- Directory of the files
-    std::string dir_;
-
-    //- Base name of the files
-    std::string name_;
-
-    //- The ParaView series file
-    vtkSeriesFile series_;
-
-
 public:
 
     //- Construct for a directory and base name; reads an existing series
@@ -69,10 +46,14 @@ public:
         const std::string& dir,
         const std::string& name,
         const double startTime
-    );
+    )
+    :
+        vtkFileWriter(dir, name, "vti", startTime)
+    {}
 
     //- Write one time: the image of n[0] x n[1] x n[2] cells of size dx
-    //  with the origin at the lower corner; returns the file written
+    //  with the origin at the lower corner, fields as cell data; returns
+    //  the file written (empty on failure)
     std::string write
     (
         const std::string& timeName,
@@ -81,9 +62,6 @@ public:
         const double dx,
         const std::vector<field>& fields
     );
-
-    //- The series file
-    std::string seriesFile() const;
 };
 
 

@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    The VTK side of vtkFileWriter: include only from a writer's source,
+    which uses no OpenFOAM header.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vtkFileWriterTemplates_H
+#define vtkFileWriterTemplates_H
+
+#include "vtkFileWriter.H"
+
+#include <vtkSmartPointer.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+
+#include <sys/stat.h>
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class Attributes>
+void Foam::vtkFileWriter::addFields
+(
+    Attributes* data,
+    const std::vector<field>& fields,
+    const long n
+)
+{
+    for (const field& fld : fields)
+    {
+        auto arr = vtkSmartPointer<vtkDoubleArray>::New();
+        arr->SetName(fld.name.c_str());
+        arr->SetNumberOfComponents(fld.nComponents);
+        arr->SetNumberOfTuples(n);
+        double* dst = arr->GetPointer(0);
+        const long len = n*fld.nComponents;
+        for (long i = 0; i < len; ++i)
+        {
+            dst[i] = fld.data[i];
+        }
+        data->AddArray(arr);
+    }
+}
+
+
+template<class Writer, class DataSet>
+std::string Foam::vtkFileWriter::writeTime
+(
+    DataSet* data,
+    const std::string& timeName,
+    const double time
+)
+{
+    ::mkdir(dir_.c_str(), 0755);
+    const std::string fileName = name_ + "_" + timeName + "." + ext_;
+
+    auto timeValue = vtkSmartPointer<vtkDoubleArray>::New();
+    timeValue->SetName("TimeValue");
+    timeValue->SetNumberOfTuples(1);
+    timeValue->SetValue(0, time);
+    data->GetFieldData()->AddArray(timeValue);
+
+    auto writer = vtkSmartPointer<Writer>::New();
+    writer->SetFileName((dir_ + "/" + fileName).c_str());
+    writer->SetInputData(data);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    if (writer->Write() != 1)
+    {
+        return std::string();
+    }
+
+    series_.add(fileName, time);
+
+    return dir_ + "/" + fileName;
+}
+
+
+#endif
+
+// ************************************************************************* //
