@@ -125,6 +125,32 @@ public:
     );
 
 
+    //- The module of type ModuleType registered under name in the Time
+    //  registry; a fatal error, naming the function object user and the
+    //  modules of that type there, if the case does not run it
+    template<class ModuleType>
+    static const ModuleType& lookup
+    (
+        const objectRegistry& registry,
+        const word& name,
+        const word& user
+    )
+    {
+        if (!registry.foundObject<ModuleType>(name))
+        {
+            FatalErrorInFunction
+                << "Function object " << user << " needs the "
+                << ModuleType::typeName << " module '" << name
+                << "', which the case does not run." << nl
+                << "    Modules of type " << ModuleType::typeName
+                << " registered: " << registry.sortedNames<ModuleType>()
+                << nl << "    Set 'module' to one of them"
+                << exit(FatalError);
+        }
+        return registry.lookupObject<ModuleType>(name);
+    }
+
+
     //- Destructor
     virtual ~solverModule() = default;
 

@@ -24,15 +24,7 @@ namespace functionObjects
 const Foam::lbmDemCoupling&
 Foam::functionObjects::hydrodynamicForces::coupling() const
 {
-    if (!time_.foundObject<lbmDemCoupling>(moduleName_))
-    {
-        FatalErrorInFunction
-            << "Function object " << name() << " needs the coupling module '"
-            << moduleName_ << "', which the case does not run." << nl
-            << "    Coupling modules: "
-            << time_.sortedNames<lbmDemCoupling>() << exit(FatalError);
-    }
-    return time_.lookupObject<lbmDemCoupling>(moduleName_);
+    return solverModule::lookup<lbmDemCoupling>(time_, moduleName_, name());
 }
 
 

@@ -23,14 +23,7 @@ namespace functionObjects
 
 const Foam::lbmDemCoupling& Foam::functionObjects::suspensionStress::coupling() const
 {
-    if (!time_.foundObject<lbmDemCoupling>(moduleName_))
-    {
-        FatalErrorInFunction
-            << "Function object " << name() << " needs the coupling module '"
-            << moduleName_ << "', which the case does not run."
-            << exit(FatalError);
-    }
-    return time_.lookupObject<lbmDemCoupling>(moduleName_);
+    return solverModule::lookup<lbmDemCoupling>(time_, moduleName_, name());
 }
 
 

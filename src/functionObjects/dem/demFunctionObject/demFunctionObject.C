@@ -22,16 +22,7 @@ namespace functionObjects
 const Foam::demParticles&
 Foam::functionObjects::demFunctionObject::particles() const
 {
-    if (!time_.foundObject<demParticles>(moduleName_))
-    {
-        FatalErrorInFunction
-            << "Function object " << name() << " needs the particle module '"
-            << moduleName_ << "', which the case does not run." << nl
-            << "    Particle modules registered: "
-            << time_.sortedNames<demParticles>() << nl
-            << "    Set 'module' to one of them" << exit(FatalError);
-    }
-    return time_.lookupObject<demParticles>(moduleName_);
+    return solverModule::lookup<demParticles>(time_, moduleName_, name());
 }
 
 

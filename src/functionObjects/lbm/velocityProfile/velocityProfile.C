@@ -25,15 +25,7 @@ namespace functionObjects
 
 const Foam::lbmFluid& Foam::functionObjects::velocityProfile::fluid() const
 {
-    if (!time_.foundObject<lbmFluid>(moduleName_))
-    {
-        FatalErrorInFunction
-            << "Function object " << name() << " needs the fluid module '"
-            << moduleName_ << "', which the case does not run." << nl
-            << "    Fluid modules registered: "
-            << time_.sortedNames<lbmFluid>() << exit(FatalError);
-    }
-    return time_.lookupObject<lbmFluid>(moduleName_);
+    return solverModule::lookup<lbmFluid>(time_, moduleName_, name());
 }
 
 
