@@ -76,8 +76,6 @@ void Foam::coupling::particleImprint::normalisePlane
 {
     const lbm::latticeGrid& g = solver_.grid();
     const std::ptrdiff_t bs = g.blockSize;
-    const double t = tau_ - 0.5;
-    const bool NT = weighting_ == weighting::NobleTorczynski;
 
     for (int jj = 0; jj < g.ny; ++jj)
     {
@@ -101,7 +99,7 @@ void Foam::coupling::particleImprint::normalisePlane
             if (Gi > 0)
             {
                 const double Gc = Gi < 1 ? Gi : 1;
-                sB[i] = Real(NT ? Gc*t/((1 - Gc) + t) : Gc);
+                sB[i] = Real(B(Gc));
                 sx[i] = Real(sx[i]/Gi);
                 sy[i] = Real(sy[i]/Gi);
                 sz[i] = Real(sz[i]/Gi);
@@ -504,17 +502,6 @@ Foam::coupling::particleImprint::particleImprint
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::scalar Foam::coupling::particleImprint::B(const scalar gamma) const
-{
-    if (weighting_ == weighting::fraction)
-    {
-        return gamma;
-    }
-    const scalar t = tau_ - 0.5;
-    return gamma*t/((1 - gamma) + t);
-}
-
 
 void Foam::coupling::particleImprint::imprint
 (

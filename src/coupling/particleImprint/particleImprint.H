@@ -202,7 +202,15 @@ public:
     // Member Functions
 
         //- The weighting B of a covered fraction
-        scalar B(const scalar gamma) const;
+        scalar B(const scalar gamma) const
+        {
+            if (weighting_ == weighting::fraction)
+            {
+                return gamma;
+            }
+            const scalar t = tau_ - 0.5;
+            return gamma*t/((1 - gamma) + t);
+        }
 
         //- Imprint spheres: centres x (cell units, from the lower corner of
         //  the box), radii R, velocities v and angular velocities omega

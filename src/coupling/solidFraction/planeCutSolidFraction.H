@@ -42,19 +42,6 @@ public:
     explicit planeCut(const dictionary&)
     {}
 
-    //- Volume of the unit cube centred at the origin with n.u <= s
-    //  (n a unit vector)
-    static scalar cubeBelowPlane(const vector& n, const scalar s);
-
-    //- Volume of the unit cube [0,1]^3 with sum c_i x_i <= a, where
-    //  c_i = |n_i|/L1 and L1 = sum |n_i| (n of any length)
-    static inline scalar cubeBelow
-    (
-        const vector& n,
-        const scalar L1,
-        const scalar a
-    );
-
     virtual scalar partialFraction(const vector& d, const scalar R) const;
 
     //- Branch-free and vectorised over the cells
