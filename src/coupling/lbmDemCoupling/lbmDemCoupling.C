@@ -126,90 +126,26 @@ void Foam::lbmDemCoupling::checkConsistency() const
 
 Foam::scalar Foam::lbmDemCoupling::maxOverlap() const
 {
+    // The touching pairs from the particle module's neighbour list, which
+    // it built when it read the particles
     const dem::particleCloud& c = particles_.cloud();
-    const label n = c.size();
-    if (n < 2)
-    {
-        return 0;
-    }
     const vector& L = particles_.domain().L();
-    const FixedList<bool, 3>& periodic = particles_.domain().periodic();
-    const scalar Rmax = max(c.radius);
-
-    int nc[3];
-    for (direction d = 0; d < 3; ++d)
-    {
-        nc[d] = max(1, int(L[d]/(2*Rmax)));
-    }
-    auto cellIndex = [&](const vector& p, int ci[3])
-    {
-        for (direction d = 0; d < 3; ++d)
-        {
-            ci[d] = min(nc[d] - 1, max(0, int(p[d]/L[d]*nc[d])));
-        }
-        return ci[0] + nc[0]*(ci[1] + nc[1]*ci[2]);
-    };
-    std::vector<label> head(nc[0]*nc[1]*nc[2], -1), next(n, -1);
-    for (label i = 0; i < n; ++i)
-    {
-        int ci[3];
-        const label k = cellIndex(c.x[i], ci);
-        next[i] = head[k];
-        head[k] = i;
-    }
+    const vector invL = particles_.domain().periodicInvL();
+    DynamicList<labelPair> pairs;
+    labelList wallContacts;
+    particles_.solver().contacts(pairs, wallContacts);
 
     scalar worst = 0;
-    std::vector<label> around;
-    for (label i = 0; i < n; ++i)
+    for (const labelPair& p : pairs)
     {
-        int ci[3];
-        cellIndex(c.x[i], ci);
-        around.clear();
-        for (int a = -1; a <= 1; ++a)
-        for (int b = -1; b <= 1; ++b)
-        for (int e = -1; e <= 1; ++e)
+        const label i = p.first(), j = p.second();
+        vector r(c.x[j] - c.x[i]);
+        for (direction d = 0; d < 3; ++d)
         {
-            int cc[3] = {ci[0] + a, ci[1] + b, ci[2] + e};
-            bool skip = false;
-            for (direction d = 0; d < 3; ++d)
-            {
-                if (cc[d] < 0 || cc[d] >= nc[d])
-                {
-                    skip = skip || !periodic[d];
-                    cc[d] = (cc[d] + nc[d]) % nc[d];
-                }
-            }
-            if (!skip)
-            {
-                around.push_back(cc[0] + nc[0]*(cc[1] + nc[1]*cc[2]));
-            }
+            r[d] -= L[d]*std::rint(r[d]*invL[d]);
         }
-        std::sort(around.begin(), around.end());
-        around.erase(std::unique(around.begin(), around.end()), around.end());
-        for (const label k : around)
-        {
-            for (label j = head[k]; j >= 0; j = next[j])
-            {
-                if (j <= i)
-                {
-                    continue;
-                }
-                vector r = c.x[j] - c.x[i];
-                for (direction d = 0; d < 3; ++d)
-                {
-                    if (periodic[d])
-                    {
-                        r[d] -= L[d]*std::round(r[d]/L[d]);
-                    }
-                }
-                const scalar overlap = c.radius[i] + c.radius[j] - mag(r);
-                worst = max
-                (
-                    worst,
-                    overlap/(2*min(c.radius[i], c.radius[j]))
-                );
-            }
-        }
+        const scalar overlap = c.radius[i] + c.radius[j] - mag(r);
+        worst = max(worst, overlap/(2*min(c.radius[i], c.radius[j])));
     }
     return worst;
 }
