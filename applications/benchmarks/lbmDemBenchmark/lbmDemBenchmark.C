@@ -12,14 +12,16 @@ Description
     Cost of the coupled step against the fluid step alone, in one run: for
     each solid fraction a sheared suspension (the plates of the study,
     neutrally buoyant spheres D uniform in [0.8, 1] Dmax, the paper's fluid
-    and friction) is set up in a scratch case; the fluid module is timed
-    alone (no particles imprinted), then the coupled step (imprint,
-    partially saturated cells, forces, the DEM sub-steps of one lattice
-    step). Prints for each
+    and friction) is set up in a scratch case. A fluid module alone (no
+    particles imprinted) and the coupled step (imprint, partially saturated
+    cells, forces, the DEM sub-steps of one lattice step, with a second
+    fluid module on the same input) are timed in interleaved repeats, so
+    that both see the same load of a shared machine. Prints for each
     \verbatim
     phi <phi> cellsPerDiameter <n> coupled/fluid <ratio>
     \endverbatim
-    (median of the repeats) and the split of the coupled step.
+    (the median over the repeats of each coupled repeat against the fluid
+    repeat before it) and the split of the coupled step.
 
 Usage
     \b lbmDemBenchmark [OPTION]
@@ -205,43 +207,43 @@ int main(int argc, char *argv[])
         Time runTime(Time::controlDictName, fileName(dir.path()), fileName(dir.name()));
         const dictionary& modules = runTime.controlDict().subDict("modules");
 
+        // Two fluid modules on the same input: one alone (no particles
+        // ever imprinted), one coupled to the particles
+        dictionary aloneDict(modules.subDict("fluid"));
+        aloneDict.add("type", "fluid", true);
+        aloneDict.add("dictionary", "fluidProperties", true);
+        autoPtr<solverModule> fluidAlone =
+            solverModule::New("fluidAlone", runTime, aloneDict);
         autoPtr<solverModule> fluid =
             solverModule::New("fluid", runTime, modules.subDict("fluid"));
         autoPtr<solverModule> particles =
             solverModule::New("particles", runTime, modules.subDict("particles"));
         particles->setDeltaT(fluid->deltaT());
-
-        // The fluid step alone: no particle imprinted yet
-        for (label s = 0; s < 2; ++s)
-        {
-            fluid->evolve();
-        }
-        std::vector<double> tFluid;
-        for (label r = 0; r < repeats; ++r)
-        {
-            const double t0 = now();
-            for (label s = 0; s < nSteps; ++s)
-            {
-                fluid->evolve();
-            }
-            tFluid.push_back((now() - t0)/nSteps);
-        }
-
         autoPtr<solverModule> coupling =
             solverModule::New("coupling", runTime, modules.subDict("coupling"));
+
         for (label s = 0; s < 2; ++s)
         {
+            fluidAlone->evolve();
             coupling->evolve();
         }
-        std::vector<double> tCoupled;
-        for (label r = 0; r < repeats; ++r)
+
+        // Interleaved repeats; the ratio is the median of each pair's
+        auto timeSteps = [nSteps](solverModule& m)
         {
             const double t0 = now();
             for (label s = 0; s < nSteps; ++s)
             {
-                coupling->evolve();
+                m.evolve();
             }
-            tCoupled.push_back((now() - t0)/nSteps);
+            return (now() - t0)/nSteps;
+        };
+        std::vector<double> tFluid, tCoupled, ratio;
+        for (label r = 0; r < repeats; ++r)
+        {
+            tFluid.push_back(timeSteps(fluidAlone()));
+            tCoupled.push_back(timeSteps(coupling()));
+            ratio.push_back(tCoupled.back()/tFluid.back());
         }
 
         const demParticles& p = refCast<const demParticles>(particles());
@@ -254,7 +256,7 @@ int main(int argc, char *argv[])
 
         Info<< "phi " << phi << " cellsPerDiameter " << cells
             << " coupled/fluid " << setprecision(3)
-            << median(tCoupled)/median(tFluid) << setprecision(6) << endl;
+            << median(ratio) << setprecision(6) << endl;
 
         rmDir(dir);
     }

@@ -338,18 +338,17 @@ void Foam::lbmDemCoupling::evolve()
     const scalar dt = u.dt();
     const dem::particleCloud& c = particles_.cloud();
 
-    // 1. Imprint the particles of time t (lattice units); fixed particles
-    //    keep the imprint of the first step
+    // 1. Imprint the particles of time t (lattice units): moving ones
+    //    plane by plane during the fluid step, while each plane is in
+    //    cache; fixed ones once, into the solver's solid fields
     double t0 = now();
-    if (!fixedParticles_ || !imprinted_)
+    if (!fixedParticles_)
     {
-        imprint_->imprint
-        (
-            c.x/dx,
-            c.radius/dx,
-            c.v*(dt/dx),
-            c.omega*dt
-        );
+        imprint_->imprint(c.x/dx, c.radius/dx, c.v*(dt/dx), c.omega*dt, true);
+    }
+    else if (!imprinted_)
+    {
+        imprint_->imprint(c.x/dx, c.radius/dx, c.v*(dt/dx), c.omega*dt);
         imprinted_ = true;
     }
 
@@ -390,9 +389,13 @@ void Foam::lbmDemCoupling::evolve()
     }
     double t4 = now();
 
-    seconds_[0] += t1 - t0;
-    seconds_[1] += t2 - t1;
-    seconds_[2] += t3 - t2;
+    // The imprint and force parts done inside the fluid step's sweep
+    double sweepImprint = 0, sweepForces = 0;
+    imprint_->sweepSeconds(sweepImprint, sweepForces);
+
+    seconds_[0] += t1 - t0 + sweepImprint;
+    seconds_[1] += t2 - t1 - sweepImprint - sweepForces;
+    seconds_[2] += t3 - t2 + sweepForces;
     seconds_[3] += t4 - t3;
     ++reportSteps_;
 }
@@ -405,13 +408,17 @@ void Foam::lbmDemCoupling::report(Ostream& os) const
 
     os  << "covered cells " << imprint_->nCovered()
         << ", solid fraction " << imprint_->solidVolume()/d.nCells();
-    if (total > 0)
+    if (total > 0 && reportSteps_ > 0)
     {
-        os  << ", time: imprint " << setprecision(3)
-            << 100*seconds_[0]/total << "%, fluid "
-            << 100*seconds_[1]/total << "%, forces "
-            << 100*seconds_[2]/total << "%, particles "
-            << 100*seconds_[3]/total << "%" << setprecision(6);
+        const char* parts[4] = {"imprint", "fluid", "forces", "particles"};
+        os  << ", ms per step:" << setprecision(3);
+        for (label i = 0; i < 4; ++i)
+        {
+            os  << (i ? ", " : " ") << parts[i] << ' '
+                << 1e3*seconds_[i]/reportSteps_ << " ("
+                << 100*seconds_[i]/total << "%)";
+        }
+        os  << setprecision(6);
     }
 
     for (scalar& s : seconds_)

@@ -6,6 +6,7 @@
 #include "particleImprint.H"
 #include <cmath>
 #include <algorithm>
+#include <omp.h>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
@@ -19,20 +20,17 @@ inline int wrapIndex(const int i, const int n)
     return m < 0 ? m + n : m;
 }
 
-//- Call f(i, ii) for the unwrapped cells i in [lo, hi] of a row of n cells,
-//  ii the wrapped index, in runs of consecutive addresses
+//- Call f(lo, ii, len) for the runs of consecutive addresses that the
+//  unwrapped cells [lo, hi] of a row of n cells fall into: the run's first
+//  unwrapped cell lo, its wrapped index ii and its length
 template<class Func>
-inline void forRun(int lo, const int hi, const int n, const bool periodic, Func f)
+inline void forRuns(int lo, const int hi, const int n, const bool periodic, Func f)
 {
     while (lo <= hi)
     {
         const int ii = periodic ? wrapIndex(lo, n) : lo;
         const int len = std::min(hi - lo + 1, n - ii);
-        const int shift = ii - lo;
-        for (int i = lo; i < lo + len; ++i)
-        {
-            f(i, i + shift);
-        }
+        f(lo, ii, len);
         lo += len;
     }
 }
@@ -42,70 +40,83 @@ inline void forRun(int lo, const int hi, const int n, const bool periodic, Func 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-template<class Real>
-void Foam::coupling::particleImprint::clearPlane(const int kk, Real* s)
-{
-    const lbm::latticeGrid& g = solver_.grid();
-    const std::ptrdiff_t bs = g.blockSize;
-    for (int jj = 0; jj < g.ny; ++jj)
-    {
-        char& used = rowUsed_[jj + std::ptrdiff_t(g.ny)*kk];
-        if (!used)
-        {
-            continue;
-        }
-        used = 0;
-        const std::ptrdiff_t first = g.index(0, jj, kk);
-        std::fill_n(gammaSum_.data() + first, g.nx, 0.0);
-        for (int a = 0; a < 4; ++a)
-        {
-            std::fill_n(s + a*bs + first, g.nx, Real(0));
-        }
-    }
-}
-
-
-template<class Real>
-void Foam::coupling::particleImprint::normalisePlane
+template<class Real, class RowStart>
+void Foam::coupling::particleImprint::writePlane
 (
-    const int kk,
+    planeData& plane,
+    double* sums,
     Real* s,
+    const std::ptrdiff_t stride,
+    double* GS,
+    const RowStart& rowStart,
+    char* used,
     label& nCovered,
     scalar& volume
 ) const
 {
     const lbm::latticeGrid& g = solver_.grid();
-    const std::ptrdiff_t bs = g.blockSize;
+    const int nx = g.nx;
+    const std::ptrdiff_t nxy = std::ptrdiff_t(nx)*g.ny;
+    const bool nt = weighting_ == weighting::NobleTorczynski;
+    const double t = tau_ - 0.5;
 
     for (int jj = 0; jj < g.ny; ++jj)
     {
-        if (!rowUsed_[jj + std::ptrdiff_t(g.ny)*kk])
+        const std::ptrdiff_t first = rowStart(jj);
+        double* __restrict__ G = GS + first;
+        Real* __restrict__ sB = s + first;
+        Real* __restrict__ sx = s + stride + first;
+        Real* __restrict__ sy = s + 2*stride + first;
+        Real* __restrict__ sz = s + 3*stride + first;
+
+        if (!plane.rowHit[jj])
         {
+            if (!used || used[jj])
+            {
+                std::fill_n(G, nx, 0.0);
+                std::fill_n(sB, nx, Real(0));
+                std::fill_n(sx, nx, Real(0));
+                std::fill_n(sy, nx, Real(0));
+                std::fill_n(sz, nx, Real(0));
+            }
+            if (used)
+            {
+                used[jj] = 0;
+            }
             continue;
         }
-        const std::ptrdiff_t first = g.index(0, jj, kk);
-        const double* __restrict__ G = gammaSum_.data() + first;
-        Real* __restrict__ sB = s + first;
-        Real* __restrict__ sx = s + bs + first;
-        Real* __restrict__ sy = s + 2*bs + first;
-        Real* __restrict__ sz = s + 3*bs + first;
+        plane.rowHit[jj] = 0;
+        if (used)
+        {
+            used[jj] = 1;
+        }
+
+        double* __restrict__ S = sums + std::ptrdiff_t(jj)*nx;
+        double* __restrict__ X = S + nxy;
+        double* __restrict__ Y = S + 2*nxy;
+        double* __restrict__ Z = S + 3*nxy;
 
         label n = 0;
         double vol = 0;
         #pragma omp simd reduction(+:n, vol)
-        for (int i = 0; i < g.nx; ++i)
+        for (int i = 0; i < nx; ++i)
         {
-            const double Gi = G[i];
-            if (Gi > 0)
-            {
-                const double Gc = Gi < 1 ? Gi : 1;
-                sB[i] = Real(B(Gc));
-                sx[i] = Real(sx[i]/Gi);
-                sy[i] = Real(sy[i]/Gi);
-                sz[i] = Real(sz[i]/Gi);
-                n += 1;
-                vol += Gi;
-            }
+            // Uncovered cells have zero sums and get zeros
+            const double Gi = S[i];
+            const bool covered = Gi > 0;
+            const double inv = 1/(covered ? Gi : 1.0);
+            const double Gc = Gi < 1 ? Gi : 1;
+            G[i] = Gi;
+            sB[i] = Real(nt ? Gc*t/((1 - Gc) + t) : Gc);
+            sx[i] = Real(X[i]*inv);
+            sy[i] = Real(Y[i]*inv);
+            sz[i] = Real(Z[i]*inv);
+            n += covered ? 1 : 0;
+            vol += Gi;
+            S[i] = 0;
+            X[i] = 0;
+            Y[i] = 0;
+            Z[i] = 0;
         }
         nCovered += n;
         volume += vol;
@@ -113,7 +124,6 @@ void Foam::coupling::particleImprint::normalisePlane
 }
 
 
-template<class Real>
 void Foam::coupling::particleImprint::imprintPlane
 (
     const vector& c,
@@ -122,12 +132,12 @@ void Foam::coupling::particleImprint::imprintPlane
     const vector& wp,
     planePart& part,
     planeData& plane,
-    Real* s
+    double* sums
 )
 {
     const lbm::latticeGrid& g = solver_.grid();
-    const std::ptrdiff_t bs = g.blockSize;
     const int n[3] = {g.nx, g.ny, g.nz};
+    const std::ptrdiff_t nxy = std::ptrdiff_t(n[0])*n[1];
     const int k = part.k;
     const int kk = periodic_[2] ? wrapIndex(k, n[2]) : k;
 
@@ -136,7 +146,7 @@ void Foam::coupling::particleImprint::imprintPlane
     part.dz = dz;
     part.row0 = plane.rows.size();
     part.row1 = part.row0;
-    part.cut0 = plane.cut.size();
+    part.gamma0 = plane.gamma.size();
 
     // Squared distances to the nearest and farthest points of the cells
     // add up per axis: rows and runs from the y and z parts
@@ -149,55 +159,26 @@ void Foam::coupling::particleImprint::imprintPlane
         return;
     }
     std::vector<rowSpan>& rows = plane.rows;
-    std::vector<scalar>& cutList = plane.cut;
 
-    // gamma and gamma u_s into cells [lo, hi] of a row, gamma(i) in order;
-    // u_s = v + omega x (rx, dy, dz)
-    double* __restrict__ G = gammaSum_.data();
-    Real* __restrict__ sx = s + bs;
-    Real* __restrict__ sy = s + 2*bs;
-    Real* __restrict__ sz = s + 3*bs;
-    const scalar cx = c.x();
-    auto addRun = [&]
-    (
-        const int lo,
-        const int hi,
-        const std::ptrdiff_t base,
-        const scalar dy,
-        auto gammaOf
-    )
-    {
-        const scalar usx = vp.x() + wp.y()*dz - wp.z()*dy;
-        const scalar usy0 = vp.y() - wp.x()*dz;
-        const scalar usz0 = vp.z() + wp.x()*dy;
-        const scalar wy = wp.y(), wz = wp.z();
-        forRun
-        (
-            lo, hi, n[0], periodic_[0],
-            [&](const int i, const int ii)
-            {
-                const scalar gi = gammaOf(i);
-                if (gi > 0)
-                {
-                    const std::ptrdiff_t idx = base + ii;
-                    const scalar rx = i + 0.5 - cx;
-                    G[idx] += gi;
-                    sx[idx] += Real(gi*usx);
-                    sy[idx] += Real(gi*(usy0 + wz*rx));
-                    sz[idx] += Real(gi*(usz0 - wy*rx));
-                }
-            }
-        );
-    };
     const scalar ry = std::sqrt(R2 - nz2);
-    std::vector<scalar>& xCut = plane.x;
-    std::vector<scalar>& yCut = plane.y;
-    xCut.clear();
-    yCut.clear();
-
-    // 1. The rows: spans, fully covered runs imprinted, cut cells listed
     const int j0 = int(std::floor(c.y() - ry));
     const int j1 = int(std::floor(c.y() + ry));
+
+    // Room for every cell of the part's bounding rectangle
+    const std::size_t bound =
+        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2);
+    if (plane.x.size() < bound)
+    {
+        plane.x.resize(bound);
+        plane.y.resize(bound);
+        plane.cut.resize(bound);
+    }
+    scalar* __restrict__ xCut = plane.x.data();
+    scalar* __restrict__ yCut = plane.y.data();
+    label nCut = 0;
+    label nCells = 0;
+
+    // 1. The rows: spans and fully covered runs, cut cells listed
     for (int j = j0; j <= j1; ++j)
     {
         if (!periodic_[1] && (j < 0 || j >= n[1]))
@@ -248,73 +229,109 @@ void Foam::coupling::particleImprint::imprintPlane
             }
         }
 
-        const std::ptrdiff_t base = g.index(0, jj, kk);
         rows.emplace_back();
         {
             // Member by member: a braced temporary is built on the stack
             // and copied with one wide load, which stalls store forwarding
             rowSpan& rs = rows.back();
-            rs.base = base;
+            rs.base = g.index(0, jj, kk);
+            rs.jj = jj;
             rs.i0 = i0;
             rs.a = a;
             rs.b = b;
             rs.i1 = i1;
             rs.dy = dy;
         }
-        rowUsed_[jj + std::ptrdiff_t(n[1])*kk] = 1;
+        plane.rowHit[jj] = 1;
+        nCells += i1 - i0 + 1;
 
-        for (int i = i0; i < a; ++i)
+        for (int i = i0; i < a; ++i, ++nCut)
         {
-            xCut.push_back(i + 0.5 - c.x());
-            yCut.push_back(dy);
+            xCut[nCut] = i + 0.5 - c.x();
+            yCut[nCut] = dy;
         }
-        for (int i = b + 1; i <= i1; ++i)
+        for (int i = b + 1; i <= i1; ++i, ++nCut)
         {
-            xCut.push_back(i + 0.5 - c.x());
-            yCut.push_back(dy);
+            xCut[nCut] = i + 0.5 - c.x();
+            yCut[nCut] = dy;
         }
-
-        addRun(a, b, base, dy, [](const int) { return scalar(1); });
-    }
-
-    // 2. The cut cells' fractions, all at once, then imprinted
-    const label first = cutList.size();
-    cutList.resize(first + xCut.size());
-    const scalar* gamma = cutList.data() + first;
-    fraction_.planeFractions
-    (
-        xCut.data(), yCut.data(), xCut.size(), dz, r, cutList.data() + first
-    );
-    for (label q = part.row0; q < label(rows.size()); ++q)
-    {
-        const rowSpan& row = rows[q];
-        auto next = [&](const int) { return *gamma++; };
-        addRun(row.i0, row.a - 1, row.base, row.dy, next);
-        addRun(row.b + 1, row.i1, row.base, row.dy, next);
     }
     part.row1 = rows.size();
+
+    // 2. The cut cells' fractions, all at once
+    fraction_.planeFractions(xCut, yCut, nCut, dz, r, plane.cut.data());
+
+    // 3. Each row's fractions in cell order, and gamma and gamma u_s,
+    //    u_s = v + omega x (rx, dy, dz), added to the plane's sums
+    plane.gamma.resize(part.gamma0 + nCells);
+    scalar* __restrict__ gRow = plane.gamma.data() + part.gamma0;
+    const scalar* __restrict__ cut = plane.cut.data();
+    const scalar wy = wp.y(), wz = wp.z();
+    for (label q = part.row0; q < part.row1; ++q)
+    {
+        const rowSpan& row = rows[q];
+        scalar* __restrict__ gm = gRow;
+        for (int i = row.i0; i < row.a; ++i)
+        {
+            *gm++ = *cut++;
+        }
+        for (int i = row.a; i <= row.b; ++i)
+        {
+            *gm++ = 1;
+        }
+        for (int i = row.b + 1; i <= row.i1; ++i)
+        {
+            *gm++ = *cut++;
+        }
+
+        const scalar dy = row.dy;
+        const scalar usx = vp.x() + wp.y()*dz - wp.z()*dy;
+        const scalar usy0 = vp.y() - wp.x()*dz;
+        const scalar usz0 = vp.z() + wp.x()*dy;
+        double* rowSums = sums + std::ptrdiff_t(row.jj)*n[0];
+        forRuns
+        (
+            row.i0, row.i1, n[0], periodic_[0],
+            [&](const int lo, const int ii, const int len)
+            {
+                const scalar* __restrict__ gam = gRow + (lo - row.i0);
+                double* __restrict__ G = rowSums + ii;
+                double* __restrict__ X = G + nxy;
+                double* __restrict__ Y = G + 2*nxy;
+                double* __restrict__ Z = G + 3*nxy;
+                const scalar rx0 = lo + 0.5 - c.x();
+                #pragma omp simd
+                for (int m = 0; m < len; ++m)
+                {
+                    const scalar gi = gam[m];
+                    const scalar rx = rx0 + m;
+                    G[m] += gi;
+                    X[m] += gi*usx;
+                    Y[m] += gi*(usy0 + wz*rx);
+                    Z[m] += gi*(usz0 - wy*rx);
+                }
+            }
+        );
+        gRow = gm;
+    }
 }
 
 
-template<class Real>
-void Foam::coupling::particleImprint::imprintAll
+void Foam::coupling::particleImprint::assignParts
 (
     const vectorField& x,
-    const scalarField& R,
-    const vectorField& v,
-    const vectorField& omega
+    const scalarField& R
 )
 {
     const lbm::latticeGrid& g = solver_.grid();
     const int nz = g.nz;
     const label nP = x.size();
-    Real* s = static_cast<Real*>(solver_.solidData());
 
-    // The planes each sphere overlaps, and its parts there
     planes_.resize(nz);
     for (planeData& pl : planes_)
     {
         pl.parts.clear();
+        pl.rowHit.resize(g.ny, 0);
     }
     partStart_.resize(nP + 1);
     partStart_[0] = 0;
@@ -338,47 +355,91 @@ void Foam::coupling::particleImprint::imprintAll
     partForce_.resize(partStart_[nP]);
     partTorque_.resize(partStart_[nP]);
 
-    // Each plane by one thread: cleared, imprinted sphere by sphere in
-    // their order, normalised
-    label nCovered = 0;
-    scalar volume = 0;
-
-    #pragma omp parallel for schedule(dynamic) reduction(+:nCovered, volume)
-    for (int kk = 0; kk < nz; ++kk)
+    const std::size_t nSums = 4*std::size_t(g.nx)*g.ny;
+    planeSums_.resize(std::max(int(planeSums_.size()), omp_get_max_threads()));
+    for (std::vector<double>& ps : planeSums_)
     {
-        planeData& plane = planes_[kk];
-        plane.rows.clear();
-        plane.cut.clear();
-        clearPlane<Real>(kk, s);
-        for (planePart& part : plane.parts)
-        {
-            const label p = part.particle;
-            imprintPlane<Real>(x[p], R[p], v[p], omega[p], part, plane, s);
-        }
-        normalisePlane<Real>(kk, s, nCovered, volume);
+        ps.resize(nSums, 0.0);
     }
+}
 
-    nCovered_ = nCovered;
-    solidVolume_ = volume;
+
+void Foam::coupling::particleImprint::imprintParts
+(
+    planeData& plane,
+    double* sums
+)
+{
+    plane.rows.clear();
+    plane.gamma.clear();
+    for (planePart& part : plane.parts)
+    {
+        const label p = part.particle;
+        imprintPlane(x_[p], R_[p], v_[p], omega_[p], part, plane, sums);
+    }
 }
 
 
 template<class Real>
+void Foam::coupling::particleImprint::imprintAll()
+{
+    const lbm::latticeGrid& g = solver_.grid();
+    const int nz = g.nz;
+    Real* s = static_cast<Real*>(solver_.solidData());
+    assignParts(x_, R_);
+
+    // Each plane by one thread: imprinted sphere by sphere in their order,
+    // then written
+    #pragma omp parallel for schedule(dynamic)
+    for (int kk = 0; kk < nz; ++kk)
+    {
+        planeData& plane = planes_[kk];
+        double* sums = planeSums_[omp_get_thread_num()].data();
+        imprintParts(plane, sums);
+        plane.nCovered = 0;
+        plane.volume = 0;
+        writePlane<Real>
+        (
+            plane, sums, s, g.blockSize, gammaSum_.data(),
+            [&](const int jj) { return g.index(0, jj, kk); },
+            rowUsed_.data() + std::ptrdiff_t(g.ny)*kk,
+            plane.nCovered, plane.volume
+        );
+    }
+    sumPlaneStatistics();
+    fieldsCurrent_ = true;
+}
+
+
+void Foam::coupling::particleImprint::sumPlaneStatistics()
+{
+    // In plane order: the same whatever the number of threads
+    nCovered_ = 0;
+    solidVolume_ = 0;
+    for (const planeData& plane : planes_)
+    {
+        nCovered_ += plane.nCovered;
+        solidVolume_ += plane.volume;
+    }
+}
+
+
+template<class Real, class RowStart>
 void Foam::coupling::particleImprint::partForces
 (
     const planePart& part,
-    const planeData& plane
+    const planeData& plane,
+    const Real* F,
+    const std::ptrdiff_t bs,
+    const double* GS,
+    const RowStart& rowStart
 )
 {
-    const lbm::latticeGrid& g = solver_.grid();
-    const std::ptrdiff_t bs = g.blockSize;
-    const int nx = g.nx;
+    const int nx = solver_.grid().nx;
     const bool px = periodic_[0];
-    const Real* __restrict__ F = static_cast<const Real*>(solver_.solidForceData());
-    const double* __restrict__ G = gammaSum_.data();
 
     const scalar dz = part.dz, cx = part.cx;
-    const scalar* cut = plane.cut.data() + part.cut0;
+    const scalar* gRow = plane.gamma.data() + part.gamma0;
     const rowSpan* rows = plane.rows.data();
     vector fp(Zero), tp(Zero);
 
@@ -391,42 +452,56 @@ void Foam::coupling::particleImprint::partForces
         const int hi = px ? wrapIndex(row.i1, nx) : row.i1;
         for (const int i : {lo, hi})
         {
-            const std::ptrdiff_t idx = row.base + i;
+            const std::ptrdiff_t idx = rowStart(row) + i;
             __builtin_prefetch(F + idx);
             __builtin_prefetch(F + bs + idx);
             __builtin_prefetch(F + 2*bs + idx);
-            __builtin_prefetch(G + idx);
+            __builtin_prefetch(GS + idx);
         }
     }
 
+    // Per row the sums of the shares of the cell forces f and of rx f;
+    // the torque (rx, dy, dz) x f follows with the row's dy and dz
     for (label r = part.row0; r < part.row1; ++r)
     {
         const rowSpan& row = rows[r];
-        const scalar dy = row.dy;
-        auto take = [&](const int i, const int ii, const scalar gamma)
-        {
-            const std::ptrdiff_t idx = row.base + ii;
-            const scalar share = gamma/G[idx];
-            const vector fc(F[idx], F[bs + idx], F[2*bs + idx]);
-            fp += share*fc;
-            tp += share*(vector(i + 0.5 - cx, dy, dz) ^ fc);
-        };
-        auto takeCut = [&](const int i, const int ii)
-        {
-            const scalar gamma = *cut++;
-            if (gamma > 0)
-            {
-                take(i, ii, gamma);
-            }
-        };
-
-        forRun(row.i0, row.a - 1, nx, px, takeCut);
-        forRun
+        double sfx = 0, sfy = 0, sfz = 0, srfy = 0, srfz = 0;
+        forRuns
         (
-            row.a, row.b, nx, px,
-            [&](const int i, const int ii) { take(i, ii, 1); }
+            row.i0, row.i1, nx, px,
+            [&](const int lo, const int ii, const int len)
+            {
+                const scalar* __restrict__ gam = gRow + (lo - row.i0);
+                const std::ptrdiff_t idx = rowStart(row) + ii;
+                const double* __restrict__ G = GS + idx;
+                const Real* __restrict__ Fx = F + idx;
+                const Real* __restrict__ Fy = F + bs + idx;
+                const Real* __restrict__ Fz = F + 2*bs + idx;
+                const scalar rx0 = lo + 0.5 - cx;
+                // (runs are short: a vector reduction costs more than it
+                // saves)
+                for (int m = 0; m < len; ++m)
+                {
+                    // gamma_p > 0 implies a positive sum
+                    const double Gm = G[m];
+                    const double share = gam[m]/(Gm > 0 ? Gm : 1.0);
+                    const double fx = share*Fx[m];
+                    const double fy = share*Fy[m];
+                    const double fz = share*Fz[m];
+                    const double rx = rx0 + m;
+                    sfx += fx;
+                    sfy += fy;
+                    sfz += fz;
+                    srfy += rx*fy;
+                    srfz += rx*fz;
+                }
+            }
         );
-        forRun(row.b + 1, row.i1, nx, px, takeCut);
+        gRow += row.i1 - row.i0 + 1;
+
+        const scalar dy = row.dy;
+        fp += vector(sfx, sfy, sfz);
+        tp += vector(dy*sfz - dz*sfy, dz*sfx - srfz, srfy - dy*sfx);
     }
 
     partForce_[part.slot] = fp;
@@ -434,25 +509,12 @@ void Foam::coupling::particleImprint::partForces
 }
 
 
-template<class Real>
-void Foam::coupling::particleImprint::gather
+void Foam::coupling::particleImprint::sumParts
 (
     vectorField& force,
     vectorField& torque
-)
+) const
 {
-    // Plane by plane, as imprinted, while the plane's cells are in cache;
-    // then each sphere sums its parts in plane order
-    const int nz = planes_.size();
-    #pragma omp parallel for schedule(dynamic)
-    for (int kk = 0; kk < nz; ++kk)
-    {
-        for (const planePart& part : planes_[kk].parts)
-        {
-            partForces<Real>(part, planes_[kk]);
-        }
-    }
-
     const label n = label(partStart_.size()) - 1;
     force.setSize(n);
     torque.setSize(n);
@@ -468,6 +530,94 @@ void Foam::coupling::particleImprint::gather
         }
         force[p] = fp;
         torque[p] = tp;
+    }
+}
+
+
+template<class Real>
+void Foam::coupling::particleImprint::gather
+(
+    vectorField& force,
+    vectorField& torque
+)
+{
+    // Plane by plane, as imprinted, while the plane's cells are in cache;
+    // then each sphere sums its parts in plane order
+    const lbm::latticeGrid& g = solver_.grid();
+    const Real* F = static_cast<const Real*>(solver_.solidForceData());
+    const int nz = planes_.size();
+    #pragma omp parallel for schedule(dynamic)
+    for (int kk = 0; kk < nz; ++kk)
+    {
+        for (const planePart& part : planes_[kk].parts)
+        {
+            partForces<Real>
+            (
+                part, planes_[kk], F, g.blockSize, gammaSum_.data(),
+                [](const rowSpan& row) { return row.base; }
+            );
+        }
+    }
+    sumParts(force, torque);
+}
+
+
+template<class Real>
+void* Foam::coupling::particleImprint::beginPlaneT(const int z)
+{
+    const double t0 = omp_get_wtime();
+    const int t = omp_get_thread_num();
+    const lbm::latticeGrid& g = solver_.grid();
+    const std::ptrdiff_t nxy = std::ptrdiff_t(g.nx)*g.ny;
+    planeData& plane = planes_[z];
+    double* sums = planeSums_[t].data();
+    Real* buf = reinterpret_cast<Real*>(planeFields_[t].data());
+
+    imprintParts(plane, sums);
+    plane.nCovered = 0;
+    plane.volume = 0;
+    const int nx = g.nx;
+    writePlane<Real>
+    (
+        plane, sums, buf, nxy, planeGamma_[t].data(),
+        [nx](const int jj) { return std::ptrdiff_t(jj)*nx; },
+        nullptr, plane.nCovered, plane.volume
+    );
+    sweepSeconds_[8*t] += omp_get_wtime() - t0;
+    return buf;
+}
+
+
+template<class Real>
+void Foam::coupling::particleImprint::endPlaneT(const int z)
+{
+    const double t0 = omp_get_wtime();
+    const int t = omp_get_thread_num();
+    const lbm::latticeGrid& g = solver_.grid();
+    const std::ptrdiff_t nxy = std::ptrdiff_t(g.nx)*g.ny;
+    const Real* F = reinterpret_cast<const Real*>(planeFields_[t].data()) + 4*nxy;
+    const int nx = g.nx;
+    for (const planePart& part : planes_[z].parts)
+    {
+        partForces<Real>
+        (
+            part, planes_[z], F, nxy, planeGamma_[t].data(),
+            [nx](const rowSpan& row) { return std::ptrdiff_t(row.jj)*nx; }
+        );
+    }
+    sweepSeconds_[8*t + 1] += omp_get_wtime() - t0;
+}
+
+
+void Foam::coupling::particleImprint::makeFieldsCurrent()
+{
+    if (solver_.precision() == "single")
+    {
+        imprintAll<float>();
+    }
+    else
+    {
+        imprintAll<double>();
     }
 }
 
@@ -493,6 +643,17 @@ Foam::coupling::particleImprint::particleImprint
     partTorque_(),
     gammaSum_(),
     rowUsed_(std::size_t(solver.grid().ny)*solver.grid().nz, 0),
+    planeSums_(),
+    byPlanes_(false),
+    fieldsCurrent_(true),
+    x_(),
+    v_(),
+    omega_(),
+    R_(),
+    planeFields_(),
+    planeGamma_(),
+    sweepSeconds_(),
+    single_(solver.precision() == "single"),
     nCovered_(0),
     solidVolume_(0)
 {
@@ -508,16 +669,75 @@ void Foam::coupling::particleImprint::imprint
     const vectorField& x,
     const scalarField& R,
     const vectorField& v,
-    const vectorField& omega
+    const vectorField& omega,
+    const bool byPlanes
 )
 {
-    if (solver_.precision() == "single")
+    x_ = x;
+    R_ = R;
+    v_ = v;
+    omega_ = omega;
+    byPlanes_ = byPlanes;
+    if (!byPlanes)
     {
-        imprintAll<float>(x, R, v, omega);
+        makeFieldsCurrent();
+        return;
     }
-    else
+
+    assignParts(x, R);
+
+    const lbm::latticeGrid& g = solver_.grid();
+    const std::size_t nxy = std::size_t(g.nx)*g.ny;
+    const std::size_t realSize = single_ ? 4 : 8;
+    const int nT = planeSums_.size();
+    planeFields_.resize(nT);
+    planeGamma_.resize(nT);
+    for (int t = 0; t < nT; ++t)
     {
-        imprintAll<double>(x, R, v, omega);
+        planeFields_[t].resize((7*nxy*realSize + 7)/8, 0.0);
+        planeGamma_[t].resize(nxy, 0.0);
+    }
+    sweepSeconds_.resize(8*nT, 0.0);
+
+    // Until forces() of this step
+    solver_.setSolidPlanes(this);
+    byPlanes_ = true;
+    fieldsCurrent_ = false;
+}
+
+
+void* Foam::coupling::particleImprint::beginPlane(const int z)
+{
+    return single_ ? beginPlaneT<float>(z) : beginPlaneT<double>(z);
+}
+
+
+void Foam::coupling::particleImprint::endPlane(const int z)
+{
+    single_ ? endPlaneT<float>(z) : endPlaneT<double>(z);
+}
+
+
+void Foam::coupling::particleImprint::sweepSeconds
+(
+    double& imprinting,
+    double& forces
+)
+{
+    const int nT = sweepSeconds_.size()/8;
+    imprinting = 0;
+    forces = 0;
+    for (int t = 0; t < nT; ++t)
+    {
+        imprinting += sweepSeconds_[8*t];
+        forces += sweepSeconds_[8*t + 1];
+        sweepSeconds_[8*t] = 0;
+        sweepSeconds_[8*t + 1] = 0;
+    }
+    if (nT)
+    {
+        imprinting /= nT;
+        forces /= nT;
     }
 }
 
@@ -528,7 +748,14 @@ void Foam::coupling::particleImprint::forces
     vectorField& torque
 )
 {
-    if (solver_.precision() == "single")
+    if (byPlanes_)
+    {
+        // The parts' forces were taken during the sweep
+        solver_.setSolidPlanes(nullptr);
+        sumParts(force, torque);
+        sumPlaneStatistics();
+    }
+    else if (solver_.precision() == "single")
     {
         gather<float>(force, torque);
     }

@@ -17,8 +17,9 @@ Description
     surface cuts get their fraction from the selected solidFractionModel.
     Planes are imprinted in parallel, each by one thread, each sphere's
     part of it in the spheres' order: no two threads write one cell, every
-    cell sums its spheres in the same order whatever the number of threads,
-    and the plane is cleared and normalised while it is in cache.
+    cell sums its spheres in the same order whatever the number of threads.
+    A plane's sums are taken in its thread's plane-sized buffer (in cache),
+    then written once into the solver's fields, rows at a time.
 
     Several spheres may share a cell: the cell takes gamma = min(1, sum_p
     gamma_p), the solid velocity sum_p gamma_p (v_p + omega_p x r) / sum_p
@@ -55,6 +56,8 @@ namespace coupling
 \*---------------------------------------------------------------------------*/
 
 class particleImprint
+:
+    public lbm::solidPlaneSource
 {
 public:
 
@@ -73,13 +76,14 @@ private:
     struct rowSpan
     {
         std::ptrdiff_t base;    //!< padded index of x = 0 of the row
+        int jj;                 //!< row in the plane (wrapped y index)
         int i0, a, b, i1;
         scalar dy;              //!< row centre y - sphere centre y
     };
 
     //- The part of one sphere in one lattice plane: its rows and the
-    //  fractions of its cut cells (in row order) are stored in the plane's
-    //  arrays, which its thread writes and reads front to back
+    //  fractions of their cells [i0, i1] (row after row) are stored in the
+    //  plane's arrays, which its thread writes and reads front to back
     struct planePart
     {
         label particle;
@@ -88,7 +92,7 @@ private:
         scalar cx;              //!< sphere centre x
         scalar dz;              //!< plane centre z - sphere centre z
         label row0, row1;       //!< its rows [row0, row1) of the plane
-        label cut0;             //!< its first cut fraction in the plane
+        label gamma0;           //!< its first cell fraction in the plane
     };
 
     //- One lattice plane: the sphere parts in it, in the spheres' order
@@ -96,8 +100,11 @@ private:
     {
         std::vector<planePart> parts;
         std::vector<rowSpan> rows;
-        std::vector<scalar> cut;
-        std::vector<scalar> x, y;   //!< scratch: offsets of a part's cut cells
+        std::vector<scalar> gamma;      //!< fractions of the rows' cells
+        std::vector<char> rowHit;       //!< rows (jj) with solid now
+        std::vector<scalar> x, y, cut;  //!< scratch: a part's cut cells
+        label nCovered = 0;             //!< covered cells (by planes)
+        scalar volume = 0;              //!< sum of fractions (by planes)
     };
 
 
@@ -128,9 +135,36 @@ private:
         //- Sum of the fractions per cell (padded index)
         std::vector<double> gammaSum_;
 
-        //- Rows (y + ny z) with solid in the last imprint: only these are
-        //  cleared and normalised
+        //- Rows (y + ny z) with solid in the last imprint: only these, and
+        //  the rows with solid now, are written
         std::vector<char> rowUsed_;
+
+        //- Per thread: sums of gamma and gamma u_s (x, y, z) over one
+        //  plane, nx ny each, zero between planes
+        std::vector<std::vector<double>> planeSums_;
+
+        //- Imprint by planes during the kernel's sweep
+        bool byPlanes_;
+
+        //- Whether gammaSum_ and the solver's solid fields hold the last
+        //  imprint (not so after an imprint by planes, until asked for)
+        bool fieldsCurrent_;
+
+        //- The spheres of the last imprint
+        vectorField x_, v_, omega_;
+        scalarField R_;
+
+        //- Per thread: the solid fields of its plane (7 arrays of nx ny in
+        //  the solver precision, see lbm::solidPlaneSource) and the sum of
+        //  the fractions (nx ny)
+        std::vector<std::vector<double>> planeFields_;
+        std::vector<std::vector<double>> planeGamma_;
+
+        //- Per thread: seconds in beginPlane and endPlane (8 apart)
+        std::vector<double> sweepSeconds_;
+
+        //- The solver runs in single precision
+        const bool single_;
 
         //- Statistics of the last imprint
         label nCovered_;
@@ -139,20 +173,14 @@ private:
 
     // Private Member Functions
 
-        //- Imprint all spheres
-        template<class Real>
-        void imprintAll
-        (
-            const vectorField& x,
-            const scalarField& R,
-            const vectorField& v,
-            const vectorField& omega
-        );
-
-        //- The part of one sphere in its plane: rows and cut fractions
-        //  appended to the plane's, sums of gamma and gamma u_s into the
+        //- Imprint the spheres of x_, R_, v_, omega_ into the solver's
         //  solid fields
         template<class Real>
+        void imprintAll();
+
+        //- The part of one sphere in its plane: rows and cell fractions
+        //  appended to the plane's, gamma and gamma u_s added to the
+        //  plane's sums
         void imprintPlane
         (
             const vector& c,
@@ -161,26 +189,64 @@ private:
             const vector& wp,
             planePart& part,
             planeData& plane,
-            Real* s
+            double* sums
         );
 
-        //- Clear the used rows of plane kk (before its imprint)
-        template<class Real>
-        void clearPlane(const int kk, Real* s);
+        //- The planes each sphere overlaps, its parts there and their
+        //  force slots
+        void assignParts(const vectorField& x, const scalarField& R);
 
-        //- B and the mean solid velocity in the used rows of plane kk
-        template<class Real>
-        void normalisePlane
+        //- Imprint the parts of a plane into sums
+        void imprintParts(planeData& plane, double* sums);
+
+        //- Write B, the mean solid velocity and the sum of the fractions
+        //  of a plane from its sums (which are left zero), row jj at
+        //  s + rowStart(jj) (blocks stride apart) and GS + rowStart(jj):
+        //  the rows with solid now, and zeros in the others (only in
+        //  those that had solid before, if used is given)
+        template<class Real, class RowStart>
+        void writePlane
         (
-            const int kk,
+            planeData& plane,
+            double* sums,
             Real* s,
+            const std::ptrdiff_t stride,
+            double* GS,
+            const RowStart& rowStart,
+            char* used,
             label& nCovered,
             scalar& volume
         ) const;
 
-        //- The force and torque of a plane part from the cell forces
+        //- The force and torque of a plane part from the cell forces F
+        //  (blocks stride apart) and sums of fractions GS, row r at
+        //  rowStart(r)
+        template<class Real, class RowStart>
+        void partForces
+        (
+            const planePart& part,
+            const planeData& plane,
+            const Real* F,
+            const std::ptrdiff_t stride,
+            const double* GS,
+            const RowStart& rowStart
+        );
+
+        //- nCovered_ and solidVolume_ from the planes'
+        void sumPlaneStatistics();
+
+        //- Each sphere's force and torque from its parts
+        void sumParts(vectorField& force, vectorField& torque) const;
+
+        //- beginPlane and endPlane in the solver precision
         template<class Real>
-        void partForces(const planePart& part, const planeData& plane);
+        void* beginPlaneT(const int z);
+
+        template<class Real>
+        void endPlaneT(const int z);
+
+        //- Bring gammaSum_ and the solver's solid fields up to date
+        void makeFieldsCurrent();
 
         template<class Real>
         void gather(vectorField& force, vectorField& torque);
@@ -214,28 +280,48 @@ public:
 
         //- Imprint spheres: centres x (cell units, from the lower corner of
         //  the box), radii R, velocities v and angular velocities omega
-        //  (per step)
+        //  (per step). Into the solver's solid fields, or with byPlanes
+        //  plane by plane during the solver's next step, each plane just
+        //  before the kernel sweeps it and the forces of its cells taken
+        //  just after, so that the solid fields stay in the sweeping
+        //  thread's cache (the solver takes them from here until forces()
+        //  is called). Both give the same results, bit for bit
         void imprint
         (
             const vectorField& x,
             const scalarField& R,
             const vectorField& v,
-            const vectorField& omega
+            const vectorField& omega,
+            const bool byPlanes = false
         );
 
         //- Hydrodynamic force and torque (lattice units) on each sphere
         //  of the last imprint from the solver's last step
         void forces(vectorField& force, vectorField& torque);
 
-        //- Cells with solid in the last imprint
+        //- Cells with solid in the last imprint (by planes: after forces)
         label nCovered() const { return nCovered_; }
 
         //- Covered fraction (sum over spheres, not clipped) of a cell by its
         //  padded index, in the last imprint
         scalar gammaSum(const std::ptrdiff_t index) const
         {
+            if (!fieldsCurrent_)
+            {
+                const_cast<particleImprint&>(*this).makeFieldsCurrent();
+            }
             return gammaSum_[index];
         }
+
+        //- Mean seconds per thread spent imprinting and taking forces
+        //  inside the kernel's sweeps since the last call
+        void sweepSeconds(double& imprinting, double& forces);
+
+
+        // lbm::solidPlaneSource
+
+            virtual void* beginPlane(const int z);
+            virtual void endPlane(const int z);
 
         //- Total covered volume (cells) of the last imprint
         scalar solidVolume() const { return solidVolume_; }

@@ -120,11 +120,320 @@ struct kernelStats
 };
 
 
+//- c_i . a
+template<class L, class Real>
+inline Real cDot(const int i, const Real ax, const Real ay, const Real az)
+{
+    return
+        cTimes(L::c[i][0], ax) + cTimes(L::c[i][1], ay)
+      + cTimes(L::c[i][2], az);
+}
+
+
+//- Constants of the collision of one step
+template<class Real>
+struct collisionConstants
+{
+    Real omP, omM;      //!< relaxation rates
+    Real cP, cM;        //!< (1 - omega)/2
+    Real sP, sM;        //!< 1 - omega/2 (Guo source weights)
+    Real Fx, Fy, Fz;    //!< force density
+
+    template<bool Forced>
+    static collisionConstants make(const relaxationRates<Real> r, const Real F[3])
+    {
+        return
+        {
+            r.omegaPlus, r.omegaMinus,
+            Real(0.5)*(Real(1) - r.omegaPlus), Real(0.5)*(Real(1) - r.omegaMinus),
+            Real(1) - Real(0.5)*r.omegaPlus, Real(1) - Real(0.5)*r.omegaMinus,
+            Forced ? F[0] : Real(0), Forced ? F[1] : Real(0), Forced ? F[2] : Real(0)
+        };
+    }
+};
+
+
+//- The solid fields of one row (Solid kernels)
+template<class Real>
+struct solidRow
+{
+    const Real* B;
+    const Real* ux;
+    const Real* uy;
+    const Real* uz;
+    Real* Fx;
+    Real* Fy;
+    Real* Fz;
+};
+
+
+//- Stream and collide the nx cells of one row through the direction
+//  pointers p (row start, shifted for odd steps); Stats adds the row's
+//  mass, min/max density and max |u|^2 to the arguments
+template<class L, class Real, bool Odd, bool Forced, bool Stats, bool Solid>
+inline __attribute__((always_inline)) void collideRow
+(
+    Real* const* pRow,
+    const int nx,
+    const collisionConstants<Real>& k0,
+    const solidRow<Real>& sr,
+    Real& rowMassSum,
+    Real& rhoMinRow,
+    Real& rhoMaxRow,
+    Real& u2MaxRow
+)
+{
+    constexpr int Q = L::Q;
+    constexpr int nP = L::nPairs;
+
+    Real* __restrict__ p[Q];
+    for (int i = 0; i < Q; ++i)
+    {
+        p[i] = pRow[i];
+    }
+
+    const Real omP = k0.omP, omM = k0.omM;
+    const Real cP = k0.cP, cM = k0.cM, sP = k0.sP, sM = k0.sM;
+    const Real Fx = k0.Fx, Fy = k0.Fy, Fz = k0.Fz;
+
+    const Real* __restrict__ sB = sr.B;
+    const Real* __restrict__ sux = sr.ux;
+    const Real* __restrict__ suy = sr.uy;
+    const Real* __restrict__ suz = sr.uz;
+    Real* __restrict__ sFx = sr.Fx;
+    Real* __restrict__ sFy = sr.Fy;
+    Real* __restrict__ sFz = sr.Fz;
+
+    Real rowMass = 0;
+    Real rhoMin = rhoMinRow;
+    Real rhoMax = rhoMaxRow;
+    Real u2Max = u2MaxRow;
+
+    #pragma omp simd reduction(+:rowMass) \
+        reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
+    for (int x = 0; x < nx; ++x)
+    {
+        // Pair sums and differences of the incoming populations
+        // (f_i read from slot opp(i) of x - c_i in odd steps)
+        Real S[nP + 1], D[nP + 1];
+        const Real f0 = p[0][x];
+
+        #pragma GCC unroll 16
+        for (int k = 1; k <= nP; ++k)
+        {
+            const Real a = Odd ? p[2*k][x] : p[2*k - 1][x];
+            const Real b = Odd ? p[2*k - 1][x] : p[2*k][x];
+            S[k] = a + b;
+            D[k] = a - b;
+        }
+
+        Real rho = Real(1) + f0;
+        Real jx = 0, jy = 0, jz = 0;
+
+        #pragma GCC unroll 16
+        for (int k = 1; k <= nP; ++k)
+        {
+            rho += S[k];
+            jx += cTimes(L::c[2*k - 1][0], D[k]);
+            jy += cTimes(L::c[2*k - 1][1], D[k]);
+            jz += cTimes(L::c[2*k - 1][2], D[k]);
+        }
+
+        const Real invRho = Real(1)/rho;
+        const Real ux = (Forced ? jx + Real(0.5)*Fx : jx)*invRho;
+        const Real uy = (Forced ? jy + Real(0.5)*Fy : jy)*invRho;
+        const Real uz = (Forced ? jz + Real(0.5)*Fz : jz)*invRho;
+        const Real u2 = ux*ux + uy*uy + uz*uz;
+
+        // rho (1 - 3/2 u^2) - 1: the shifted isotropic part
+        const Real e0 = rho*(Real(1) - Real(1.5)*u2) - Real(1);
+        const Real uF = Forced ? Real(3)*(ux*Fx + uy*Fy + uz*Fz) : 0;
+
+        // Partially saturated cell: the fluid relaxes at (1 - B)
+        // of its rates, the solid operator takes weight B
+        const Real B = Solid ? sB[x] : Real(0);
+        const Real vx = Solid ? sux[x] : Real(0);
+        const Real vy = Solid ? suy[x] : Real(0);
+        const Real vz = Solid ? suz[x] : Real(0);
+        const Real e0s =
+            Solid
+          ? rho*(Real(1) - Real(1.5)*(vx*vx + vy*vy + vz*vz)) - Real(1)
+          : Real(0);
+
+        const Real oP = Solid ? (Real(1) - B)*omP : omP;
+        const Real oM = Solid ? (Real(1) - B)*omM : omM;
+        const Real hP = Solid ? Real(0.5)*(Real(1) - oP) : cP;
+        const Real hM = Solid ? Real(0.5)*(Real(1) - oM) : cM;
+        const Real gP = Solid ? Real(1) - Real(0.5)*oP : sP;
+        const Real gM = Solid ? Real(1) - Real(0.5)*oM : sM;
+
+        // The solid operator folded into the weights of the pair
+        // sums and differences: hs = hP S + (oP - B) e^s + B e^s(u_s),
+        // hd = (hM - B) D + (oM + B) e^a + B rho w c.u_s, that is
+        // hs = hP S + w [E + rho/2 ((oP - B) cu^2 + B cv^2)] and
+        // hd = (hM - B) D + w c.a with E = (oP - B) e0 + B e0(u_s),
+        // a = 3 rho ((oM + B) u + B u_s), cu = 3 c.u, cv = 3 c.u_s
+        const Real oPs = Solid ? oP - B : oP;
+        const Real hMs = Solid ? hM - B : hM;
+        const Real E = Solid ? oPs*e0 + B*e0s : Real(0);
+        const Real halfRho = Real(0.5)*rho;
+        const Real a3 = Real(3)*rho;
+        const Real ax = Solid ? a3*((oM + B)*ux + B*vx) : Real(0);
+        const Real ay = Solid ? a3*((oM + B)*uy + B*vy) : Real(0);
+        const Real az = Solid ? a3*((oM + B)*uz + B*vz) : Real(0);
+
+        Real f0Out =
+            Real(2)*hP*f0
+          + (Solid ? E : oP*e0)*Real(L::w[0])
+          - (Forced ? gP*Real(L::w[0])*uF : Real(0));
+        p[0][x] = f0Out;
+
+        #pragma GCC unroll 16
+        for (int k = 1; k <= nP; ++k)
+        {
+            const int i = 2*k - 1;
+            const Real w = Real(L::w[i]);
+            const Real cu =
+                Real(3)*cDot<L>(i, ux, uy, uz);
+
+            Real hs, hd;
+            if (Solid)
+            {
+                const Real cv =
+                    Real(3)*cDot<L>(i, vx, vy, vz);
+                const Real ca =
+                    cDot<L>(i, ax, ay, az);
+                hs = hP*S[k]
+                  + w*(E + halfRho*(oPs*cu*cu + B*cv*cv));
+                hd = hMs*D[k] + w*ca;
+            }
+            else
+            {
+                const Real wr = w*rho;
+                const Real es = w*e0 + Real(0.5)*wr*cu*cu;
+                const Real ea = wr*cu;
+                hs = hP*S[k] + oP*es;
+                hd = hM*D[k] + oM*ea;
+            }
+
+            if (Forced)
+            {
+                const Real cF =
+                    Real(3)*cDot<L>(i, Fx, Fy, Fz);
+                hs += gP*w*(cu*cF - uF);
+                hd += gM*w*cF;
+            }
+
+            // f*_i = hs + hd, f*_opp(i) = hs - hd
+            if (Odd)
+            {
+                p[i][x] = hs + hd;
+                p[i + 1][x] = hs - hd;
+            }
+            else
+            {
+                p[i + 1][x] = hs + hd;
+                p[i][x] = hs - hd;
+            }
+        }
+
+        if (Solid && B > Real(0))
+        {
+            // The fluid gains 2 B sum_k c_k m_k, m_k = e^a_k +
+            // rho w_k c_k.u_s - D_k, the solid the opposite; by the
+            // lattice's isotropy (sum_k w_k c_k c_k = I/6 over the
+            // pairs) sum_k c_k m_k = (rho u_s - j)/2 + F/4
+            const Real q = Forced ? Real(0.25) : Real(0);
+            sFx[x] = Real(-2)*B*(Real(0.5)*(rho*vx - jx) + q*Fx);
+            sFy[x] = Real(-2)*B*(Real(0.5)*(rho*vy - jy) + q*Fy);
+            sFz[x] = Real(-2)*B*(Real(0.5)*(rho*vz - jz) + q*Fz);
+        }
+
+        if (Stats)
+        {
+            rowMass += rho;
+            rhoMin = rho < rhoMin ? rho : rhoMin;
+            rhoMax = rho > rhoMax ? rho : rhoMax;
+            u2Max = u2 > u2Max ? u2 : u2Max;
+        }
+    }
+
+    if (Stats)
+    {
+        rowMassSum += rowMass;
+        rhoMinRow = rhoMin;
+        rhoMaxRow = rhoMax;
+        u2MaxRow = u2Max;
+    }
+}
+
+
+//- Supplier of the solid fields plane by plane, for a kernel that sweeps
+//  the lattice by planes: the fields of a plane are made just before its
+//  sweep and its forces taken just after, by the same thread, while they
+//  are in its cache
+class solidPlaneSource
+{
+public:
+
+    virtual ~solidPlaneSource() = default;
+
+    //- Before the calling thread sweeps plane z: the solid fields of that
+    //  plane in a buffer of the calling thread, 7 arrays of nx ny values
+    //  of the solver's precision indexed x + nx y: B, u_x, u_y, u_z, and
+    //  the force on the solid (x, y, z) that the kernel writes where B > 0
+    virtual void* beginPlane(const int z) = 0;
+
+    //- After the calling thread has swept plane z: the forces are in the
+    //  buffer that beginPlane returned
+    virtual void endPlane(const int z) = 0;
+};
+
+
+//- Direction pointers of the row (y, z), shifted by c_i in odd steps
+template<class L, bool Odd, class Real>
+inline void rowPointers
+(
+    Real* A,
+    const latticeGrid& g,
+    const int y,
+    const int z,
+    Real** p
+)
+{
+    const std::ptrdiff_t row = g.index(0, y, z);
+    for (int i = 0; i < L::Q; ++i)
+    {
+        p[i] =
+            A + i*g.blockSize + row
+          + (Odd ? g.shift(L::c[i][0], L::c[i][1], L::c[i][2]) : 0);
+    }
+}
+
+
+//- Store the watched quantities
+inline void storeStats
+(
+    kernelStats& stats,
+    const double mass,
+    const double rhoMin,
+    const double rhoMax,
+    const double u2Max
+)
+{
+    stats.mass = mass;
+    stats.rhoMin = rhoMin;
+    stats.rhoMax = rhoMax;
+    stats.u2Max = u2Max;
+}
+
+
 //- One stream-collide step of all interior cells.
 //  Odd selects the odd (streaming) half of the AA pattern; Forced adds
 //  the Guo force density F (lattice units); Stats measures the watched
 //  quantities (a few percent of the step: the watchdog asks for them
-//  every few steps only).
+//  every few steps only); Solid takes the solid fields of every cell
+//  (padded index) from solid.
 template<class L, class Real, bool Odd, bool Forced, bool Stats, bool Solid = false>
 void streamCollideAA
 (
@@ -137,23 +446,8 @@ void streamCollideAA
 )
 {
     constexpr int Q = L::Q;
-    constexpr int nP = L::nPairs;
-
-    std::ptrdiff_t shifts[Q];
-    for (int i = 0; i < Q; ++i)
-    {
-        shifts[i] = Odd ? g.shift(L::c[i][0], L::c[i][1], L::c[i][2]) : 0;
-    }
-
-    const Real omP = rates.omegaPlus;
-    const Real omM = rates.omegaMinus;
-    const Real cP = Real(0.5)*(Real(1) - omP);
-    const Real cM = Real(0.5)*(Real(1) - omM);
-    const Real sP = Real(1) - Real(0.5)*omP;
-    const Real sM = Real(1) - Real(0.5)*omM;
-    const Real Fx = Forced ? F[0] : Real(0);
-    const Real Fy = Forced ? F[1] : Real(0);
-    const Real Fz = Forced ? F[2] : Real(0);
+    const collisionConstants<Real> k0 =
+        collisionConstants<Real>::template make<Forced>(rates, F);
 
     double mass = 0;
     Real rhoMin = Real(1e30);
@@ -166,191 +460,92 @@ void streamCollideAA
     {
         for (int y = 0; y < g.ny; ++y)
         {
-            const std::ptrdiff_t row = g.index(0, y, z);
+            Real* p[Q];
+            rowPointers<L, Odd>(A, g, y, z, p);
 
-            Real* __restrict__ p[Q];
-            for (int i = 0; i < Q; ++i)
+            solidRow<Real> sr{};
+            if (Solid)
             {
-                p[i] = A + i*g.blockSize + row + shifts[i];
+                const std::ptrdiff_t row = g.index(0, y, z);
+                sr =
+                {
+                    solid->B + row,
+                    solid->u[0] + row, solid->u[1] + row, solid->u[2] + row,
+                    solid->force[0] + row, solid->force[1] + row,
+                    solid->force[2] + row
+                };
             }
 
             Real rowMass = 0;
-
-            const Real* __restrict__ sB = Solid ? solid->B + row : nullptr;
-            const Real* __restrict__ sux = Solid ? solid->u[0] + row : nullptr;
-            const Real* __restrict__ suy = Solid ? solid->u[1] + row : nullptr;
-            const Real* __restrict__ suz = Solid ? solid->u[2] + row : nullptr;
-            Real* __restrict__ sFx = Solid ? solid->force[0] + row : nullptr;
-            Real* __restrict__ sFy = Solid ? solid->force[1] + row : nullptr;
-            Real* __restrict__ sFz = Solid ? solid->force[2] + row : nullptr;
-
-            #pragma omp simd reduction(+:rowMass) \
-                reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
-            for (int x = 0; x < g.nx; ++x)
-            {
-                // Pair sums and differences of the incoming populations
-                // (f_i read from slot opp(i) of x - c_i in odd steps)
-                Real S[nP + 1], D[nP + 1];
-                const Real f0 = p[0][x];
-
-                #pragma GCC unroll 16
-                for (int k = 1; k <= nP; ++k)
-                {
-                    const Real a = Odd ? p[2*k][x] : p[2*k - 1][x];
-                    const Real b = Odd ? p[2*k - 1][x] : p[2*k][x];
-                    S[k] = a + b;
-                    D[k] = a - b;
-                }
-
-                Real rho = Real(1) + f0;
-                Real jx = 0, jy = 0, jz = 0;
-
-                #pragma GCC unroll 16
-                for (int k = 1; k <= nP; ++k)
-                {
-                    rho += S[k];
-                    jx += cTimes(L::c[2*k - 1][0], D[k]);
-                    jy += cTimes(L::c[2*k - 1][1], D[k]);
-                    jz += cTimes(L::c[2*k - 1][2], D[k]);
-                }
-
-                const Real invRho = Real(1)/rho;
-                const Real ux = (Forced ? jx + Real(0.5)*Fx : jx)*invRho;
-                const Real uy = (Forced ? jy + Real(0.5)*Fy : jy)*invRho;
-                const Real uz = (Forced ? jz + Real(0.5)*Fz : jz)*invRho;
-                const Real u2 = ux*ux + uy*uy + uz*uz;
-
-                // rho (1 - 3/2 u^2) - 1: the shifted isotropic part
-                const Real e0 = rho*(Real(1) - Real(1.5)*u2) - Real(1);
-                const Real uF = Forced ? Real(3)*(ux*Fx + uy*Fy + uz*Fz) : 0;
-
-                // Partially saturated cell: the fluid relaxes at (1 - B)
-                // of its rates, the solid operator takes weight B
-                const Real B = Solid ? sB[x] : Real(0);
-                const Real vx = Solid ? sux[x] : Real(0);
-                const Real vy = Solid ? suy[x] : Real(0);
-                const Real vz = Solid ? suz[x] : Real(0);
-                const Real e0s =
-                    Solid
-                  ? rho*(Real(1) - Real(1.5)*(vx*vx + vy*vy + vz*vz)) - Real(1)
-                  : Real(0);
-
-                const Real oP = Solid ? (Real(1) - B)*omP : omP;
-                const Real oM = Solid ? (Real(1) - B)*omM : omM;
-                const Real hP = Solid ? Real(0.5)*(Real(1) - oP) : cP;
-                const Real hM = Solid ? Real(0.5)*(Real(1) - oM) : cM;
-                const Real gP = Solid ? Real(1) - Real(0.5)*oP : sP;
-                const Real gM = Solid ? Real(1) - Real(0.5)*oM : sM;
-
-                // The solid operator folded into the weights of the pair
-                // sums and differences: hs = hP S + (oP - B) e^s + B e^s(u_s),
-                // hd = (hM - B) D + (oM + B) e^a + B rho w c.u_s
-                const Real oPs = Solid ? oP - B : oP;
-                const Real hMs = Solid ? hM - B : hM;
-                const Real oMs = Solid ? oM + B : oM;
-                const Real Brho = Solid ? B*rho : Real(0);
-
-                Real f0Out =
-                    Real(2)*hP*f0 + oP*Real(L::w[0])*e0
-                  - (Forced ? gP*Real(L::w[0])*uF : Real(0));
-                if (Solid)
-                {
-                    f0Out += B*Real(L::w[0])*(e0s - e0);
-                }
-                p[0][x] = f0Out;
-
-                #pragma GCC unroll 16
-                for (int k = 1; k <= nP; ++k)
-                {
-                    const int i = 2*k - 1;
-                    const Real w = Real(L::w[i]);
-                    const Real cu =
-                        Real(3)
-                       *(
-                            cTimes(L::c[i][0], ux)
-                          + cTimes(L::c[i][1], uy)
-                          + cTimes(L::c[i][2], uz)
-                        );
-
-                    const Real wr = w*rho;
-                    const Real es = w*e0 + Real(0.5)*wr*cu*cu;
-                    const Real ea = wr*cu;
-
-                    Real hs = hP*S[k] + oPs*es;
-                    Real hd = hMs*D[k] + oMs*ea;
-
-                    if (Forced)
-                    {
-                        const Real cF =
-                            Real(3)
-                           *(
-                                cTimes(L::c[i][0], Fx)
-                              + cTimes(L::c[i][1], Fy)
-                              + cTimes(L::c[i][2], Fz)
-                            );
-                        hs += gP*w*(cu*cF - uF);
-                        hd += gM*w*cF;
-                    }
-
-                    if (Solid)
-                    {
-                        const Real cv =
-                            Real(3)
-                           *(
-                                cTimes(L::c[i][0], vx)
-                              + cTimes(L::c[i][1], vy)
-                              + cTimes(L::c[i][2], vz)
-                            );
-                        const Real ess = w*e0s + Real(0.5)*wr*cv*cv;
-
-                        hs += B*ess;
-                        hd += Brho*w*cv;
-                    }
-
-                    // f*_i = hs + hd, f*_opp(i) = hs - hd
-                    if (Odd)
-                    {
-                        p[i][x] = hs + hd;
-                        p[i + 1][x] = hs - hd;
-                    }
-                    else
-                    {
-                        p[i + 1][x] = hs + hd;
-                        p[i][x] = hs - hd;
-                    }
-                }
-
-                if (Solid && B > Real(0))
-                {
-                    // The fluid gains 2 B sum_k c_k m_k, m_k = e^a_k +
-                    // rho w_k c_k.u_s - D_k, the solid the opposite; by the
-                    // lattice's isotropy (sum_k w_k c_k c_k = I/6 over the
-                    // pairs) sum_k c_k m_k = (rho u_s - j)/2 + F/4
-                    const Real q = Forced ? Real(0.25) : Real(0);
-                    sFx[x] = Real(-2)*B*(Real(0.5)*(rho*vx - jx) + q*Fx);
-                    sFy[x] = Real(-2)*B*(Real(0.5)*(rho*vy - jy) + q*Fy);
-                    sFz[x] = Real(-2)*B*(Real(0.5)*(rho*vz - jz) + q*Fz);
-                }
-
-                if (Stats)
-                {
-                    rowMass += rho;
-                    rhoMin = rho < rhoMin ? rho : rhoMin;
-                    rhoMax = rho > rhoMax ? rho : rhoMax;
-                    u2Max = u2 > u2Max ? u2 : u2Max;
-                }
-            }
-
+            collideRow<L, Real, Odd, Forced, Stats, Solid>
+            (
+                p, g.nx, k0, sr, rowMass, rhoMin, rhoMax, u2Max
+            );
             mass += double(rowMass);
         }
     }
 
     if (Stats)
     {
-        stats.mass = mass;
-        stats.rhoMin = double(rhoMin);
-        stats.rhoMax = double(rhoMax);
-        stats.u2Max = double(u2Max);
+        storeStats(stats, mass, rhoMin, rhoMax, u2Max);
+    }
+}
+
+
+//- The same step with the solid fields of each plane from a
+//  solidPlaneSource: planes are swept whole by one thread each, taken in
+//  turn (the source's work per plane varies with the particles in it)
+template<class L, class Real, bool Odd, bool Forced, bool Stats>
+void streamCollideAAPlanes
+(
+    Real* __restrict__ A,
+    const latticeGrid& g,
+    const relaxationRates<Real> rates,
+    const Real F[3],
+    kernelStats& stats,
+    solidPlaneSource& source
+)
+{
+    constexpr int Q = L::Q;
+    const collisionConstants<Real> k0 =
+        collisionConstants<Real>::template make<Forced>(rates, F);
+    const std::ptrdiff_t nxy = std::ptrdiff_t(g.nx)*g.ny;
+
+    double mass = 0;
+    Real rhoMin = Real(1e30);
+    Real rhoMax = Real(-1e30);
+    Real u2Max = 0;
+
+    #pragma omp parallel for schedule(dynamic) \
+        reduction(+:mass) reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
+    for (int z = 0; z < g.nz; ++z)
+    {
+        Real* buf = static_cast<Real*>(source.beginPlane(z));
+        for (int y = 0; y < g.ny; ++y)
+        {
+            Real* p[Q];
+            rowPointers<L, Odd>(A, g, y, z, p);
+
+            Real* b = buf + std::ptrdiff_t(y)*g.nx;
+            const solidRow<Real> sr
+            {
+                b, b + nxy, b + 2*nxy, b + 3*nxy, b + 4*nxy, b + 5*nxy,
+                b + 6*nxy
+            };
+
+            Real rowMass = 0;
+            collideRow<L, Real, Odd, Forced, Stats, true>
+            (
+                p, g.nx, k0, sr, rowMass, rhoMin, rhoMax, u2Max
+            );
+            mass += double(rowMass);
+        }
+        source.endPlane(z);
+    }
+
+    if (Stats)
+    {
+        storeStats(stats, mass, rhoMin, rhoMax, u2Max);
     }
 }
 

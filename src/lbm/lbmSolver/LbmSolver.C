@@ -269,7 +269,13 @@ void Foam::lbm::LbmSolver<L, Real>::kernel()
     const bool measure = (nSteps_ % statsInterval_ == 0);
     Real* f = f_.data();
 
-    if (solid_.size())
+    if (solid_.size() && solidPlanes_)
+    {
+        measure
+      ? streamCollideAAPlanes<L, Real, Odd, Forced, true>(f, grid_, r, F, stats_, *solidPlanes_)
+      : streamCollideAAPlanes<L, Real, Odd, Forced, false>(f, grid_, r, F, stats_, *solidPlanes_);
+    }
+    else if (solid_.size())
     {
         const std::ptrdiff_t bs = grid_.blockSize;
         const solidFields<Real> sf

@@ -65,6 +65,10 @@ class LbmSolver
         alignedArray<Real> solid_;
         alignedArray<Real> solidForce_;
 
+        //- Supplier of the solid fields plane by plane (instead of solid_
+        //  and solidForce_), if set
+        solidPlaneSource* solidPlanes_ = nullptr;
+
         //- Steps since initialisation, and of the snapshot
         label nSteps_;
         label snapshotSteps_;
@@ -175,6 +179,10 @@ public:
         virtual bool solidEnabled() const { return solid_.size() > 0; }
         virtual void* solidData() { return solid_.data(); }
         virtual const void* solidForceData() const { return solidForce_.data(); }
+        virtual void setSolidPlanes(solidPlaneSource* source)
+        {
+            solidPlanes_ = source;
+        }
         virtual const latticeGrid& grid() const { return grid_; }
 
 

@@ -189,6 +189,11 @@ public:
             //  the last step: 3 blocks (x, y, z), valid where B > 0
             virtual const void* solidForceData() const = 0;
 
+            //- Take the solid fields plane by plane from source, during
+            //  the kernel's sweep, instead of from solidData() (nullptr:
+            //  from solidData() again); the source must outlive its use
+            virtual void setSolidPlanes(solidPlaneSource* source) = 0;
+
             //- The padded grid of the populations and the solid fields
             virtual const latticeGrid& grid() const = 0;
 

@@ -27,6 +27,35 @@ autoPtr<solidFractionModel> model(const word& name)
     return solidFractionModel::New(d);
 }
 
+// nP random spheres in a box of n cells: centres, radii in [2.5, 4] cells,
+// velocities and angular velocities
+void randomSpheres
+(
+    const label n,
+    const label nP,
+    const unsigned seed,
+    vectorField& x,
+    scalarField& R,
+    vectorField& v,
+    vectorField& w
+)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> pos(0, n), rad(2.5, 4), vel(-0.01, 0.01);
+    x.setSize(nP);
+    R.setSize(nP);
+    v.setSize(nP);
+    w.setSize(nP);
+    for (label p = 0; p < nP; ++p)
+    {
+        x[p] = vector(pos(gen), pos(gen), pos(gen));
+        R[p] = rad(gen);
+        v[p] = vector(vel(gen), vel(gen), vel(gen));
+        w[p] = 0.1*vector(vel(gen), vel(gen), vel(gen));
+    }
+}
+
+
 // A periodic box with one imprint of the given spheres
 struct imprintCase
 {
@@ -279,18 +308,10 @@ TEST(imprint, sharedCellsAndForces)
 TEST(imprint, threadCountIndependent)
 {
     const label n = 32;
-    std::mt19937 gen(5);
-    std::uniform_real_distribution<double> pos(0, n), rad(2.5, 4), vel(-0.01, 0.01);
     const label nP = 60;
-    vectorField x(nP), v(nP), w(nP);
-    scalarField R(nP);
-    for (label p = 0; p < nP; ++p)
-    {
-        x[p] = vector(pos(gen), pos(gen), pos(gen));
-        R[p] = rad(gen);
-        v[p] = vector(vel(gen), vel(gen), vel(gen));
-        w[p] = 0.1*vector(vel(gen), vel(gen), vel(gen));
-    }
+    vectorField x, v, w;
+    scalarField R;
+    randomSpheres(n, nP, 5, x, R, v, w);
 
     const int nMax = omp_get_max_threads();
     std::vector<double> s1;
@@ -332,6 +353,86 @@ TEST(imprint, threadCountIndependent)
         }
     }
     omp_set_num_threads(nMax);
+}
+
+
+// The imprint by planes during the kernel's sweep gives the populations,
+// forces, torques and imprint of the imprint into the solid fields, bit for
+// bit, step after step, in double and single precision
+template<class Real>
+void checkByPlanes()
+{
+    const label n = 24;
+    const scalar tau = 0.8;
+    const label nP = 30;
+    vectorField x, v, w;
+    scalarField R;
+    randomSpheres(n, nP, 11, x, R, v, w);
+
+    latticeDomain domain(labelVector(n, n, n), {true, true, true}, {});
+    auto fraction = model("planeCut");
+    LbmSolver<D3Q15, Real> sA(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0));
+    LbmSolver<D3Q15, Real> sB(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0));
+    particleImprint iA(sA, *fraction, particleImprint::weighting::NobleTorczynski, tau);
+    particleImprint iB(sB, *fraction, particleImprint::weighting::NobleTorczynski, tau);
+
+    for (label step = 0; step < 3; ++step)
+    {
+        iA.imprint(x, R, v, w);
+        sA.step();
+        vectorField fA, tA;
+        iA.forces(fA, tA);
+
+        iB.imprint(x, R, v, w, true);
+        sB.step();
+        vectorField fB, tB;
+        iB.forces(fB, tB);
+
+        EXPECT_EQ(iA.nCovered(), iB.nCovered()) << "step " << step;
+        EXPECT_EQ(iA.solidVolume(), iB.solidVolume()) << "step " << step;
+        for (label p = 0; p < nP; ++p)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                ASSERT_EQ(fA[p][d], fB[p][d]) << "force of sphere " << p << ", step " << step;
+                ASSERT_EQ(tA[p][d], tB[p][d]) << "torque of sphere " << p << ", step " << step;
+            }
+        }
+        EXPECT_GT(mag(fA[0]), 0) << "the spheres feel the fluid";
+
+        scalarField rhoA, rhoB;
+        vectorField uA, uB;
+        sA.moments(rhoA, uA);
+        sB.moments(rhoB, uB);
+        label differ = 0;
+        forAll(rhoA, c)
+        {
+            differ += (rhoA[c] != rhoB[c]) || (uA[c] != uB[c]);
+        }
+        EXPECT_EQ(differ, 0) << "cells whose moments differ, step " << step;
+
+        // The fields asked for afterwards are the imprint's
+        const latticeGrid& g = sA.grid();
+        label gDiffer = 0;
+        for (int z = 0; z < g.nz; ++z)
+        for (int y = 0; y < g.ny; ++y)
+        for (int xi = 0; xi < g.nx; ++xi)
+        {
+            const std::ptrdiff_t idx = g.index(xi, y, z);
+            gDiffer += iA.gammaSum(idx) != iB.gammaSum(idx);
+        }
+        EXPECT_EQ(gDiffer, 0) << "cells whose sum of fractions differs";
+
+        // The spheres move on
+        x += 0.3*v/mag(v[0]);
+    }
+}
+
+
+TEST(Imprint, byPlanesDuringTheSweepIsTheImprint)
+{
+    checkByPlanes<double>();
+    checkByPlanes<float>();
 }
 
 
