@@ -20,6 +20,11 @@ Description
         particles: the DEM sub-steps of one lattice step, contacts at every
             sub-step, hydrodynamic forces held
     \endverbatim
+    Moving spheres are imprinted, and their cells' forces summed, plane by
+    plane inside the fluid's sweep of the lattice (each plane just before
+    and just after the kernel sweeps it, in cache); fixed spheres are
+    imprinted once. The results are the same either way.
+
     The fluid plates (moving bounce-back) and the DEM plates must be the
     same walls: box, periodicity, faces and velocities are checked to agree.
 

@@ -37,6 +37,12 @@ Description
     Omega^s takes from the fluid, -sum_i B Omega^s_i c_i, is written as the
     cell's force on the solid. Cells with B = 0 are plain fluid cells.
 
+    streamCollideAA takes the solid fields of all cells from lattice-wide
+    arrays; streamCollideAAPlanes sweeps the lattice plane by plane and
+    takes each plane's fields from a solidPlaneSource just before it, and
+    hands the plane's forces back just after, so that they stay in the
+    sweeping thread's cache. Both run the same row body (collideRow).
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef streamCollideAA_H
@@ -282,6 +288,12 @@ inline __attribute__((always_inline)) void collideRow
         const Real ay = Solid ? a3*((oM + B)*uy + B*vy) : Real(0);
         const Real az = Solid ? a3*((oM + B)*uz + B*vz) : Real(0);
 
+        // Per cell rather than per pair: 3 u, 3 u_s, rho/2 (oP - B), rho/2 B
+        const Real u3x = Real(3)*ux, u3y = Real(3)*uy, u3z = Real(3)*uz;
+        const Real v3x = Real(3)*vx, v3y = Real(3)*vy, v3z = Real(3)*vz;
+        const Real qu = halfRho*oPs;
+        const Real qv = halfRho*B;
+
         Real f0Out =
             Real(2)*hP*f0
           + (Solid ? E : oP*e0)*Real(L::w[0])
@@ -294,17 +306,16 @@ inline __attribute__((always_inline)) void collideRow
             const int i = 2*k - 1;
             const Real w = Real(L::w[i]);
             const Real cu =
-                Real(3)*cDot<L>(i, ux, uy, uz);
+                Solid
+              ? cDot<L>(i, u3x, u3y, u3z)
+              : Real(3)*cDot<L>(i, ux, uy, uz);
 
             Real hs, hd;
             if (Solid)
             {
-                const Real cv =
-                    Real(3)*cDot<L>(i, vx, vy, vz);
-                const Real ca =
-                    cDot<L>(i, ax, ay, az);
-                hs = hP*S[k]
-                  + w*(E + halfRho*(oPs*cu*cu + B*cv*cv));
+                const Real cv = cDot<L>(i, v3x, v3y, v3z);
+                const Real ca = cDot<L>(i, ax, ay, az);
+                hs = hP*S[k] + w*(E + qu*cu*cu + qv*cv*cv);
                 hd = hMs*D[k] + w*ca;
             }
             else
