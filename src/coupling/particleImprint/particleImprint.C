@@ -680,6 +680,7 @@ void Foam::coupling::particleImprint::imprint
     byPlanes_ = byPlanes;
     if (!byPlanes)
     {
+        solver_.setSolidPlanes(nullptr);
         makeFieldsCurrent();
         return;
     }
