@@ -57,8 +57,6 @@ void Foam::coupling::particleImprint::writePlane
     const lbm::latticeGrid& g = solver_.grid();
     const int nx = g.nx;
     const std::ptrdiff_t nxy = std::ptrdiff_t(nx)*g.ny;
-    const bool nt = weighting_ == weighting::NobleTorczynski;
-    const double t = tau_ - 0.5;
 
     for (int jj = 0; jj < g.ny; ++jj)
     {
@@ -107,7 +105,7 @@ void Foam::coupling::particleImprint::writePlane
             const double inv = 1/(covered ? Gi : 1.0);
             const double Gc = Gi < 1 ? Gi : 1;
             G[i] = Gi;
-            sB[i] = Real(nt ? Gc*t/((1 - Gc) + t) : Gc);
+            sB[i] = Real(B(Gc));
             sx[i] = Real(X[i]*inv);
             sy[i] = Real(Y[i]*inv);
             sz[i] = Real(Z[i]*inv);
@@ -443,23 +441,6 @@ void Foam::coupling::particleImprint::partForces
     const rowSpan* rows = plane.rows.data();
     vector fp(Zero), tp(Zero);
 
-    // The kernel has streamed the whole lattice since it wrote these
-    // forces: fetch all rows at once rather than miss row after row
-    for (label r = part.row0; r < part.row1; ++r)
-    {
-        const rowSpan& row = rows[r];
-        const int lo = px ? wrapIndex(row.i0, nx) : row.i0;
-        const int hi = px ? wrapIndex(row.i1, nx) : row.i1;
-        for (const int i : {lo, hi})
-        {
-            const std::ptrdiff_t idx = rowStart(row) + i;
-            __builtin_prefetch(F + idx);
-            __builtin_prefetch(F + bs + idx);
-            __builtin_prefetch(F + 2*bs + idx);
-            __builtin_prefetch(GS + idx);
-        }
-    }
-
     // Per row the sums of the shares of the cell forces f and of rx f;
     // the torque (rx, dy, dz) x f follows with the row's dy and dz
     for (label r = part.row0; r < part.row1; ++r)
@@ -546,14 +527,33 @@ void Foam::coupling::particleImprint::gather
     const lbm::latticeGrid& g = solver_.grid();
     const Real* F = static_cast<const Real*>(solver_.solidForceData());
     const int nz = planes_.size();
+    const std::ptrdiff_t bs = g.blockSize;
+    const bool px = periodic_[0];
     #pragma omp parallel for schedule(dynamic)
     for (int kk = 0; kk < nz; ++kk)
     {
         for (const planePart& part : planes_[kk].parts)
         {
+            // The kernel has streamed the whole lattice since it wrote
+            // these forces: fetch all rows at once rather than miss row
+            // after row
+            for (label r = part.row0; r < part.row1; ++r)
+            {
+                const rowSpan& row = planes_[kk].rows[r];
+                const int lo = px ? wrapIndex(row.i0, g.nx) : row.i0;
+                const int hi = px ? wrapIndex(row.i1, g.nx) : row.i1;
+                for (const int i : {lo, hi})
+                {
+                    const std::ptrdiff_t idx = row.base + i;
+                    __builtin_prefetch(F + idx);
+                    __builtin_prefetch(F + bs + idx);
+                    __builtin_prefetch(F + 2*bs + idx);
+                    __builtin_prefetch(gammaSum_.data() + idx);
+                }
+            }
             partForces<Real>
             (
-                part, planes_[kk], F, g.blockSize, gammaSum_.data(),
+                part, planes_[kk], F, bs, gammaSum_.data(),
                 [](const rowSpan& row) { return row.base; }
             );
         }
@@ -611,7 +611,7 @@ void Foam::coupling::particleImprint::endPlaneT(const int z)
 
 void Foam::coupling::particleImprint::makeFieldsCurrent()
 {
-    if (solver_.precision() == "single")
+    if (single_)
     {
         imprintAll<float>();
     }
@@ -756,7 +756,7 @@ void Foam::coupling::particleImprint::forces
         sumParts(force, torque);
         sumPlaneStatistics();
     }
-    else if (solver_.precision() == "single")
+    else if (single_)
     {
         gather<float>(force, torque);
     }

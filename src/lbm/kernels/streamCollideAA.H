@@ -100,7 +100,8 @@ struct relaxationRates
 };
 
 
-//- Per-cell solid coverage (partially saturated cells), padded indices
+//- Per-cell solid coverage (partially saturated cells) from a cell on:
+//  the lattice's origin (padded indices), a plane's or a row's first cell
 template<class Real>
 struct solidFields
 {
@@ -112,6 +113,17 @@ struct solidFields
 
     //- Force of the fluid on the solid in each covered cell (output)
     Real* force[3];
+
+    //- The same fields from the cell o further on
+    solidFields at(const std::ptrdiff_t o) const
+    {
+        return
+        {
+            B + o,
+            {u[0] + o, u[1] + o, u[2] + o},
+            {force[0] + o, force[1] + o, force[2] + o}
+        };
+    }
 };
 
 
@@ -159,20 +171,6 @@ struct collisionConstants
 };
 
 
-//- The solid fields of one row (Solid kernels)
-template<class Real>
-struct solidRow
-{
-    const Real* B;
-    const Real* ux;
-    const Real* uy;
-    const Real* uz;
-    Real* Fx;
-    Real* Fy;
-    Real* Fz;
-};
-
-
 //- Stream and collide the nx cells of one row through the direction
 //  pointers p (row start, shifted for odd steps); Stats adds the row's
 //  mass, min/max density and max |u|^2 to the arguments
@@ -182,7 +180,7 @@ inline __attribute__((always_inline)) void collideRow
     Real* const* pRow,
     const int nx,
     const collisionConstants<Real>& k0,
-    const solidRow<Real>& sr,
+    const solidFields<Real>& sr,
     Real& rowMassSum,
     Real& rhoMinRow,
     Real& rhoMaxRow,
@@ -203,12 +201,12 @@ inline __attribute__((always_inline)) void collideRow
     const Real Fx = k0.Fx, Fy = k0.Fy, Fz = k0.Fz;
 
     const Real* __restrict__ sB = sr.B;
-    const Real* __restrict__ sux = sr.ux;
-    const Real* __restrict__ suy = sr.uy;
-    const Real* __restrict__ suz = sr.uz;
-    Real* __restrict__ sFx = sr.Fx;
-    Real* __restrict__ sFy = sr.Fy;
-    Real* __restrict__ sFz = sr.Fz;
+    const Real* __restrict__ sux = sr.u[0];
+    const Real* __restrict__ suy = sr.u[1];
+    const Real* __restrict__ suz = sr.u[2];
+    Real* __restrict__ sFx = sr.force[0];
+    Real* __restrict__ sFy = sr.force[1];
+    Real* __restrict__ sFz = sr.force[2];
 
     Real rowMass = 0;
     Real rhoMin = rhoMinRow;
@@ -474,18 +472,8 @@ void streamCollideAA
             Real* p[Q];
             rowPointers<L, Odd>(A, g, y, z, p);
 
-            solidRow<Real> sr{};
-            if (Solid)
-            {
-                const std::ptrdiff_t row = g.index(0, y, z);
-                sr =
-                {
-                    solid->B + row,
-                    solid->u[0] + row, solid->u[1] + row, solid->u[2] + row,
-                    solid->force[0] + row, solid->force[1] + row,
-                    solid->force[2] + row
-                };
-            }
+            const solidFields<Real> sr =
+                Solid ? solid->at(g.index(0, y, z)) : solidFields<Real>{};
 
             Real rowMass = 0;
             collideRow<L, Real, Odd, Forced, Stats, Solid>
@@ -531,18 +519,16 @@ void streamCollideAAPlanes
         reduction(+:mass) reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
     for (int z = 0; z < g.nz; ++z)
     {
-        Real* buf = static_cast<Real*>(source.beginPlane(z));
+        Real* b = static_cast<Real*>(source.beginPlane(z));
+        const solidFields<Real> plane
+        {
+            b, {b + nxy, b + 2*nxy, b + 3*nxy}, {b + 4*nxy, b + 5*nxy, b + 6*nxy}
+        };
         for (int y = 0; y < g.ny; ++y)
         {
             Real* p[Q];
             rowPointers<L, Odd>(A, g, y, z, p);
-
-            Real* b = buf + std::ptrdiff_t(y)*g.nx;
-            const solidRow<Real> sr
-            {
-                b, b + nxy, b + 2*nxy, b + 3*nxy, b + 4*nxy, b + 5*nxy,
-                b + 6*nxy
-            };
+            const solidFields<Real> sr = plane.at(std::ptrdiff_t(y)*g.nx);
 
             Real rowMass = 0;
             collideRow<L, Real, Odd, Forced, Stats, true>
