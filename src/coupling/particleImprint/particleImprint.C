@@ -50,6 +50,7 @@ void Foam::coupling::particleImprint::writePlane
     double* GS,
     const RowStart& rowStart,
     char* used,
+    const bool clear,
     label& nCovered,
     scalar& volume
 ) const
@@ -69,7 +70,7 @@ void Foam::coupling::particleImprint::writePlane
 
         if (!plane.rowHit[jj])
         {
-            if (!used || used[jj])
+            if (clear && used[jj])
             {
                 std::fill_n(G, nx, 0.0);
                 std::fill_n(sB, nx, Real(0));
@@ -77,17 +78,11 @@ void Foam::coupling::particleImprint::writePlane
                 std::fill_n(sy, nx, Real(0));
                 std::fill_n(sz, nx, Real(0));
             }
-            if (used)
-            {
-                used[jj] = 0;
-            }
+            used[jj] = 0;
             continue;
         }
         plane.rowHit[jj] = 0;
-        if (used)
-        {
-            used[jj] = 1;
-        }
+        used[jj] = 1;
 
         double* __restrict__ S = sums + std::ptrdiff_t(jj)*nx;
         double* __restrict__ X = S + nxy;
@@ -400,7 +395,7 @@ void Foam::coupling::particleImprint::imprintAll()
         (
             plane, sums, s, g.blockSize, gammaSum_.data(),
             [&](const int jj) { return g.index(0, jj, kk); },
-            rowUsed_.data() + std::ptrdiff_t(g.ny)*kk,
+            solver_.solidRows() + std::ptrdiff_t(g.ny)*kk, true,
             plane.nCovered, plane.volume
         );
     }
@@ -563,7 +558,11 @@ void Foam::coupling::particleImprint::gather
 
 
 template<class Real>
-void* Foam::coupling::particleImprint::beginPlaneT(const int z)
+void* Foam::coupling::particleImprint::beginPlaneT
+(
+    const int z,
+    const char*& solidRows
+)
 {
     const double t0 = omp_get_wtime();
     const int t = omp_get_thread_num();
@@ -572,6 +571,7 @@ void* Foam::coupling::particleImprint::beginPlaneT(const int z)
     planeData& plane = planes_[z];
     double* sums = planeSums_[t].data();
     Real* buf = reinterpret_cast<Real*>(planeFields_[t].data());
+    char* rows = planeRows_[t].data();
 
     imprintParts(plane, sums);
     plane.nCovered = 0;
@@ -581,8 +581,9 @@ void* Foam::coupling::particleImprint::beginPlaneT(const int z)
     (
         plane, sums, buf, nxy, planeGamma_[t].data(),
         [nx](const int jj) { return std::ptrdiff_t(jj)*nx; },
-        nullptr, plane.nCovered, plane.volume
+        rows, false, plane.nCovered, plane.volume
     );
+    solidRows = rows;
     sweepSeconds_[8*t] += omp_get_wtime() - t0;
     return buf;
 }
@@ -642,7 +643,6 @@ Foam::coupling::particleImprint::particleImprint
     partForce_(),
     partTorque_(),
     gammaSum_(),
-    rowUsed_(std::size_t(solver.grid().ny)*solver.grid().nz, 0),
     planeSums_(),
     byPlanes_(false),
     fieldsCurrent_(true),
@@ -652,6 +652,7 @@ Foam::coupling::particleImprint::particleImprint
     R_(),
     planeFields_(),
     planeGamma_(),
+    planeRows_(),
     sweepSeconds_(),
     single_(solver.precision() == "single"),
     nCovered_(0),
@@ -693,10 +694,12 @@ void Foam::coupling::particleImprint::imprint
     const int nT = planeSums_.size();
     planeFields_.resize(nT);
     planeGamma_.resize(nT);
+    planeRows_.resize(nT);
     for (int t = 0; t < nT; ++t)
     {
         planeFields_[t].resize((7*nxy*realSize + 7)/8, 0.0);
         planeGamma_[t].resize(nxy, 0.0);
+        planeRows_[t].resize(g.ny, 0);
     }
     sweepSeconds_.resize(8*nT, 0.0);
 
@@ -707,9 +710,15 @@ void Foam::coupling::particleImprint::imprint
 }
 
 
-void* Foam::coupling::particleImprint::beginPlane(const int z)
+void* Foam::coupling::particleImprint::beginPlane
+(
+    const int z,
+    const char*& solidRows
+)
 {
-    return single_ ? beginPlaneT<float>(z) : beginPlaneT<double>(z);
+    return single_
+      ? beginPlaneT<float>(z, solidRows)
+      : beginPlaneT<double>(z, solidRows);
 }
 
 

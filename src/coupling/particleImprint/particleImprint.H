@@ -135,10 +135,6 @@ private:
         //- Sum of the fractions per cell (padded index)
         std::vector<double> gammaSum_;
 
-        //- Rows (y + ny z) with solid in the last imprint: only these, and
-        //  the rows with solid now, are written
-        std::vector<char> rowUsed_;
-
         //- Per thread: sums of gamma and gamma u_s (x, y, z) over one
         //  plane, nx ny each, zero between planes
         std::vector<std::vector<double>> planeSums_;
@@ -159,6 +155,9 @@ private:
         //  the fractions (nx ny)
         std::vector<std::vector<double>> planeFields_;
         std::vector<std::vector<double>> planeGamma_;
+
+        //- Per thread: the rows of its plane with solid (ny)
+        std::vector<std::vector<char>> planeRows_;
 
         //- Per thread: seconds in beginPlane and endPlane (8 apart)
         std::vector<double> sweepSeconds_;
@@ -202,8 +201,10 @@ private:
         //- Write B, the mean solid velocity and the sum of the fractions
         //  of a plane from its sums (which are left zero), row jj at
         //  s + rowStart(jj) (blocks stride apart) and GS + rowStart(jj):
-        //  the rows with solid now, and zeros in the others (only in
-        //  those that had solid before, if used is given)
+        //  the rows with solid now, flagged in used (ny); with clear
+        //  zeros in those flagged before and not now, otherwise the rows
+        //  without solid are left as they are (the kernel does not read
+        //  them)
         template<class Real, class RowStart>
         void writePlane
         (
@@ -214,6 +215,7 @@ private:
             double* GS,
             const RowStart& rowStart,
             char* used,
+            const bool clear,
             label& nCovered,
             scalar& volume
         ) const;
@@ -240,7 +242,7 @@ private:
 
         //- beginPlane and endPlane in the solver precision
         template<class Real>
-        void* beginPlaneT(const int z);
+        void* beginPlaneT(const int z, const char*& solidRows);
 
         template<class Real>
         void endPlaneT(const int z);
@@ -320,7 +322,7 @@ public:
 
         // lbm::solidPlaneSource
 
-            virtual void* beginPlane(const int z);
+            virtual void* beginPlane(const int z, const char*& solidRows);
             virtual void endPlane(const int z);
 
         //- Total covered volume (cells) of the last imprint

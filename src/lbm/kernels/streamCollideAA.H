@@ -35,7 +35,9 @@ Description
     where B is the cell's weighting of its solid fraction and u_s the local
     solid velocity (both set by the coupling per step). The momentum that
     Omega^s takes from the fluid, -sum_i B Omega^s_i c_i, is written as the
-    cell's force on the solid. Cells with B = 0 are plain fluid cells.
+    cell's force on the solid. Cells with B = 0 are plain fluid cells, and
+    rows flagged without solid take the plain collision (which costs less;
+    their solid fields are not read, and their forces not written).
 
     streamCollideAA takes the solid fields of all cells from lattice-wide
     arrays; streamCollideAAPlanes sweeps the lattice plane by plane and
@@ -390,8 +392,10 @@ public:
     //- Before the calling thread sweeps plane z: the solid fields of that
     //  plane in a buffer of the calling thread, 7 arrays of nx ny values
     //  of the solver's precision indexed x + nx y: B, u_x, u_y, u_z, and
-    //  the force on the solid (x, y, z) that the kernel writes where B > 0
-    virtual void* beginPlane(const int z) = 0;
+    //  the force on the solid (x, y, z) that the kernel writes where B > 0;
+    //  and solidRows[y], nonzero for the rows with solid (only those rows'
+    //  fields are read and their forces written)
+    virtual void* beginPlane(const int z, const char*& solidRows) = 0;
 
     //- After the calling thread has swept plane z: the forces are in the
     //  buffer that beginPlane returned
@@ -442,7 +446,8 @@ inline void storeStats
 //  the Guo force density F (lattice units); Stats measures the watched
 //  quantities (a few percent of the step: the watchdog asks for them
 //  every few steps only); Solid takes the solid fields of every cell
-//  (padded index) from solid.
+//  (padded index) from solid, in the rows (y + ny z) that solidRows flags
+//  (all rows without it).
 template<class L, class Real, bool Odd, bool Forced, bool Stats, bool Solid = false>
 void streamCollideAA
 (
@@ -451,7 +456,8 @@ void streamCollideAA
     const relaxationRates<Real> rates,
     const Real F[3],
     kernelStats& stats,
-    const solidFields<Real>* solid = nullptr
+    const solidFields<Real>* solid = nullptr,
+    const char* solidRows = nullptr
 )
 {
     constexpr int Q = L::Q;
@@ -472,14 +478,23 @@ void streamCollideAA
             Real* p[Q];
             rowPointers<L, Odd>(A, g, y, z, p);
 
-            const solidFields<Real> sr =
-                Solid ? solid->at(g.index(0, y, z)) : solidFields<Real>{};
-
             Real rowMass = 0;
-            collideRow<L, Real, Odd, Forced, Stats, Solid>
-            (
-                p, g.nx, k0, sr, rowMass, rhoMin, rhoMax, u2Max
-            );
+            if (Solid && (!solidRows || solidRows[y + std::ptrdiff_t(g.ny)*z]))
+            {
+                collideRow<L, Real, Odd, Forced, Stats, true>
+                (
+                    p, g.nx, k0, solid->at(g.index(0, y, z)),
+                    rowMass, rhoMin, rhoMax, u2Max
+                );
+            }
+            else
+            {
+                collideRow<L, Real, Odd, Forced, Stats, false>
+                (
+                    p, g.nx, k0, solidFields<Real>{},
+                    rowMass, rhoMin, rhoMax, u2Max
+                );
+            }
             mass += double(rowMass);
         }
     }
@@ -519,7 +534,8 @@ void streamCollideAAPlanes
         reduction(+:mass) reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
     for (int z = 0; z < g.nz; ++z)
     {
-        Real* b = static_cast<Real*>(source.beginPlane(z));
+        const char* solidRows = nullptr;
+        Real* b = static_cast<Real*>(source.beginPlane(z, solidRows));
         const solidFields<Real> plane
         {
             b, {b + nxy, b + 2*nxy, b + 3*nxy}, {b + 4*nxy, b + 5*nxy, b + 6*nxy}
@@ -528,13 +544,23 @@ void streamCollideAAPlanes
         {
             Real* p[Q];
             rowPointers<L, Odd>(A, g, y, z, p);
-            const solidFields<Real> sr = plane.at(std::ptrdiff_t(y)*g.nx);
-
             Real rowMass = 0;
-            collideRow<L, Real, Odd, Forced, Stats, true>
-            (
-                p, g.nx, k0, sr, rowMass, rhoMin, rhoMax, u2Max
-            );
+            if (solidRows[y])
+            {
+                collideRow<L, Real, Odd, Forced, Stats, true>
+                (
+                    p, g.nx, k0, plane.at(std::ptrdiff_t(y)*g.nx),
+                    rowMass, rhoMin, rhoMax, u2Max
+                );
+            }
+            else
+            {
+                collideRow<L, Real, Odd, Forced, Stats, false>
+                (
+                    p, g.nx, k0, solidFields<Real>{},
+                    rowMass, rhoMin, rhoMax, u2Max
+                );
+            }
             mass += double(rowMass);
         }
         source.endPlane(z);

@@ -285,8 +285,8 @@ void Foam::lbm::LbmSolver<L, Real>::kernel()
             {solidForce_.data(), solidForce_.data() + bs, solidForce_.data() + 2*bs}
         };
         measure
-      ? streamCollideAA<L, Real, Odd, Forced, true, true>(f, grid_, r, F, stats_, &sf)
-      : streamCollideAA<L, Real, Odd, Forced, false, true>(f, grid_, r, F, stats_, &sf);
+      ? streamCollideAA<L, Real, Odd, Forced, true, true>(f, grid_, r, F, stats_, &sf, solidRows_.data())
+      : streamCollideAA<L, Real, Odd, Forced, false, true>(f, grid_, r, F, stats_, &sf, solidRows_.data());
     }
     else
     {
@@ -521,6 +521,7 @@ void Foam::lbm::LbmSolver<L, Real>::enableSolid()
     {
         solid_.resize(std::size_t(4)*grid_.blockSize);
         solidForce_.resize(std::size_t(3)*grid_.blockSize);
+        solidRows_.assign(std::size_t(grid_.ny)*grid_.nz, 1);
     }
 }
 

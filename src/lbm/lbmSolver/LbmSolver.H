@@ -65,6 +65,9 @@ class LbmSolver
         alignedArray<Real> solid_;
         alignedArray<Real> solidForce_;
 
+        //- Rows with solid (see lbmSolver::solidRows)
+        std::vector<char> solidRows_;
+
         //- Supplier of the solid fields plane by plane (instead of solid_
         //  and solidForce_), if set
         solidPlaneSource* solidPlanes_ = nullptr;
@@ -178,6 +181,7 @@ public:
         virtual void enableSolid();
         virtual bool solidEnabled() const { return solid_.size() > 0; }
         virtual void* solidData() { return solid_.data(); }
+        virtual char* solidRows() { return solidRows_.data(); }
         virtual const void* solidForceData() const { return solidForce_.data(); }
         virtual void setSolidPlanes(solidPlaneSource* source)
         {

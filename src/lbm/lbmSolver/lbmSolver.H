@@ -185,8 +185,14 @@ public:
             //  grid().index(x, y, z); all zero after enableSolid()
             virtual void* solidData() = 0;
 
+            //- Per row (y + ny z), whether it has solid: rows flagged 0
+            //  take the plain collision, their solid fields unread; all
+            //  flagged 1 after enableSolid()
+            virtual char* solidRows() = 0;
+
             //- Force of the fluid on the solid in each covered cell during
-            //  the last step: 3 blocks (x, y, z), valid where B > 0
+            //  the last step: 3 blocks (x, y, z), valid where B > 0 in the
+            //  rows flagged with solid
             virtual const void* solidForceData() const = 0;
 
             //- Take the solid fields plane by plane from source, during

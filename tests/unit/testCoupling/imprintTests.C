@@ -436,4 +436,103 @@ TEST(Imprint, byPlanesDuringTheSweepIsTheImprint)
 }
 
 
+// The rows flagged with solid are those with covered cells, cleared when the
+// sphere leaves them; the other rows take the plain collision: after one
+// step the cells of the rows that stream only from such rows equal, bit for
+// bit, those of a solver without particles, in both imprint modes
+TEST(Imprint, rowsWithoutSolidTakeThePlainCollision)
+{
+    const label n = 24;
+    const scalar tau = 0.8;
+    latticeDomain domain(labelVector(n, n, n), {true, true, true}, {});
+    const vector F(1e-6, 2e-7, 0);
+
+    // A flow that is not at rest, the same for both solvers
+    scalarField rho(n*n*n);
+    vectorField u(n*n*n);
+    forAll(rho, c)
+    {
+        const scalar x = c % n, y = (c/n) % n, z = c/(n*n);
+        rho[c] = 1 + 0.01*std::sin(0.3*x + 0.2*z);
+        u[c] = 0.02*vector(std::sin(0.4*y), std::cos(0.3*z), std::sin(0.2*x + 0.1*y));
+    }
+
+    for (const bool byPlanes : {false, true})
+    {
+        LbmSolver<D3Q15, double> plain(domain, {}, {1/tau, 1/tau}, F);
+        LbmSolver<D3Q15, double> psc(domain, {}, {1/tau, 1/tau}, F);
+        auto fraction = model("planeCut");
+        particleImprint imprint
+        (
+            psc, *fraction, particleImprint::weighting::NobleTorczynski, tau
+        );
+        const latticeGrid& g = psc.grid();
+        const char* rows = psc.solidRows();
+
+        for (const vector& c : {vector(12.3, 12.2, 12.4), vector(12.3, 4.2, 4.4)})
+        {
+            plain.initialise(rho, u);
+            psc.initialise(rho, u);
+            imprint.imprint(field1(c), field1(3.6), field1(vector(0.01, 0, 0)), field1(vector::zero), byPlanes);
+            plain.step();
+            psc.step();
+            vectorField fp, tp;
+            imprint.forces(fp, tp);
+            ASSERT_GT(mag(fp[0]), 0);
+
+            scalarField rhoP, rhoS;
+            vectorField uP, uS;
+            plain.moments(rhoP, uP);
+            psc.moments(rhoS, uS);
+
+            // Rows with covered cells
+            std::vector<char> covered(g.ny*g.nz, 0);
+            label nSolidRows = 0, wrongFlags = 0;
+            for (int z = 0; z < g.nz; ++z)
+            for (int y = 0; y < g.ny; ++y)
+            {
+                char& cov = covered[y + g.ny*z];
+                for (int x = 0; x < g.nx; ++x)
+                {
+                    cov = cov || imprint.gammaSum(g.index(x, y, z)) > 0;
+                }
+                if (!byPlanes)
+                {
+                    wrongFlags += bool(rows[y + g.ny*z]) != bool(cov);
+                }
+                nSolidRows += cov;
+            }
+
+            // The rows whose cells stream only from rows without solid
+            label nPlainRows = 0, differ = 0;
+            for (int z = 0; z < g.nz; ++z)
+            for (int y = 0; y < g.ny; ++y)
+            {
+                bool near = false;
+                for (int dz = -1; dz <= 1; ++dz)
+                for (int dy = -1; dy <= 1; ++dy)
+                {
+                    near = near
+                     || covered[(y + dy + n) % n + g.ny*((z + dz + n) % n)];
+                }
+                if (near)
+                {
+                    continue;
+                }
+                ++nPlainRows;
+                for (int x = 0; x < g.nx; ++x)
+                {
+                    const label cell = x + n*(y + n*z);
+                    differ += rhoP[cell] != rhoS[cell] || uP[cell] != uS[cell];
+                }
+            }
+            EXPECT_EQ(wrongFlags, 0) << "rows flagged wrongly, sphere at y " << c.y();
+            EXPECT_EQ(differ, 0) << "cells of rows without solid that differ, sphere at y " << c.y() << (byPlanes ? " by planes" : "");
+            EXPECT_GT(nSolidRows, 40);
+            EXPECT_GT(nPlainRows, 400);
+        }
+    }
+}
+
+
 // ************************************************************************* //

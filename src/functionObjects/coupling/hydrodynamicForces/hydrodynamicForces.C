@@ -121,9 +121,13 @@ bool Foam::functionObjects::hydrodynamicForces::execute()
                 << "-postProcess" << endl;
             warnedPostProcess_ = true;
         }
-        return true;
     }
+    return true;
+}
 
+
+void Foam::functionObjects::hydrodynamicForces::measure()
+{
     const lbmDemCoupling& c = coupling();
     force_ = sum(c.hydrodynamicForce());
     torque_ = sum(c.hydrodynamicTorque());
@@ -134,7 +138,6 @@ bool Foam::functionObjects::hydrodynamicForces::execute()
     v_ = sum(cloud.v)/n;
     omega_ = sum(cloud.omega)/n;
     x_ = sum(cloud.x)/n;
-    return true;
 }
 
 
@@ -145,6 +148,7 @@ bool Foam::functionObjects::hydrodynamicForces::write()
         return true;
     }
 
+    measure();
     OFstream& os = file();
     writeCurrentTime(os);
     for (const vector* v : {&force_, &torque_, &U_, &v_, &omega_, &x_})

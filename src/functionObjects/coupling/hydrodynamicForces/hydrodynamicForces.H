@@ -16,6 +16,10 @@ Description
     velocity and angular velocity. With one particle (a sphere in a
     periodic array) these give its drag coefficient and torque directly.
 
+    The values are taken when they are written (they are those of the
+    step written): the superficial velocity takes a pass over the lattice,
+    about the cost of a fluid step, so it is not taken between writes.
+
     The forces come from the collision of each step: with -postProcess
     (which reads written states and takes no step) the object warns and
     writes nothing.
@@ -87,6 +91,9 @@ class hydrodynamicForces
     // Private Member Functions
 
         const lbmDemCoupling& coupling() const;
+
+        //- Take the values of the present step
+        void measure();
 
 
 public:

@@ -73,6 +73,12 @@ bool Foam::functionObjects::momentumBalance::read(const dictionary& dict)
 
 bool Foam::functionObjects::momentumBalance::execute()
 {
+    return true;
+}
+
+
+bool Foam::functionObjects::momentumBalance::write()
+{
     const lbmDemCoupling& c = coupling();
 
     scalarField rho;
@@ -92,12 +98,7 @@ bool Foam::functionObjects::momentumBalance::execute()
     {
         particles_ += cloud.mass[i]*cloud.v[i];
     }
-    return true;
-}
 
-
-bool Foam::functionObjects::momentumBalance::write()
-{
     OFstream& os = file();
     writeCurrentTime(os);
     const vector total = fluid_ + particles_;

@@ -15,6 +15,9 @@ Description
     force the sum is conserved: the coupling moves momentum between the
     two, it does not make any.
 
+    The momenta are taken when they are written (those of the step
+    written): the fluid's takes a pass over the lattice.
+
     Output: postProcessing/<name>/<startTime>/<name>.dat with columns
     \verbatim
     # Time  fluid_x fluid_y fluid_z  particles_x .. _z  total_x .. _z (kg m/s)
