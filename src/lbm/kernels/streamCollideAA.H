@@ -508,7 +508,10 @@ void streamCollideAA
 
 //- The same step with the solid fields of each plane from a
 //  solidPlaneSource: planes are swept whole by one thread each, taken in
-//  turn (the source's work per plane varies with the particles in it)
+//  turn in runs of 8 neighbouring planes (the source's work per plane
+//  varies with the particles in it; single planes, with the threads on
+//  neighbouring planes that the streaming of each writes into, made the
+//  coupled step 2 to 10 % slower)
 template<class L, class Real, bool Odd, bool Forced, bool Stats>
 void streamCollideAAPlanes
 (
@@ -530,7 +533,7 @@ void streamCollideAAPlanes
     Real rhoMax = Real(-1e30);
     Real u2Max = 0;
 
-    #pragma omp parallel for schedule(dynamic) \
+    #pragma omp parallel for schedule(dynamic, 8) \
         reduction(+:mass) reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
     for (int z = 0; z < g.nz; ++z)
     {
