@@ -441,6 +441,44 @@ inline void storeStats
 }
 
 
+//- The row (y, z): the partially saturated collision with the solid
+//  fields sr of its first cell, or the plain one without (nullptr); its
+//  mass is returned, the watched extremes updated
+template<class L, class Real, bool Odd, bool Forced, bool Stats>
+inline Real sweepRow
+(
+    Real* A,
+    const latticeGrid& g,
+    const int y,
+    const int z,
+    const collisionConstants<Real>& k0,
+    const solidFields<Real>* sr,
+    Real& rhoMin,
+    Real& rhoMax,
+    Real& u2Max
+)
+{
+    Real* p[L::Q];
+    rowPointers<L, Odd>(A, g, y, z, p);
+    Real rowMass = 0;
+    if (sr)
+    {
+        collideRow<L, Real, Odd, Forced, Stats, true>
+        (
+            p, g.nx, k0, *sr, rowMass, rhoMin, rhoMax, u2Max
+        );
+    }
+    else
+    {
+        collideRow<L, Real, Odd, Forced, Stats, false>
+        (
+            p, g.nx, k0, solidFields<Real>{}, rowMass, rhoMin, rhoMax, u2Max
+        );
+    }
+    return rowMass;
+}
+
+
 //- One stream-collide step of all interior cells.
 //  Odd selects the odd (streaming) half of the AA pattern; Forced adds
 //  the Guo force density F (lattice units); Stats measures the watched
@@ -460,7 +498,6 @@ void streamCollideAA
     const char* solidRows = nullptr
 )
 {
-    constexpr int Q = L::Q;
     const collisionConstants<Real> k0 =
         collisionConstants<Real>::template make<Forced>(rates, F);
 
@@ -475,27 +512,19 @@ void streamCollideAA
     {
         for (int y = 0; y < g.ny; ++y)
         {
-            Real* p[Q];
-            rowPointers<L, Odd>(A, g, y, z, p);
-
-            Real rowMass = 0;
-            if (Solid && (!solidRows || solidRows[y + std::ptrdiff_t(g.ny)*z]))
-            {
-                collideRow<L, Real, Odd, Forced, Stats, true>
+            const bool hasSolid =
+                Solid
+             && (!solidRows || solidRows[y + std::ptrdiff_t(g.ny)*z]);
+            const solidFields<Real> sr =
+                hasSolid ? solid->at(g.index(0, y, z)) : solidFields<Real>{};
+            mass += double
+            (
+                sweepRow<L, Real, Odd, Forced, Stats>
                 (
-                    p, g.nx, k0, solid->at(g.index(0, y, z)),
-                    rowMass, rhoMin, rhoMax, u2Max
-                );
-            }
-            else
-            {
-                collideRow<L, Real, Odd, Forced, Stats, false>
-                (
-                    p, g.nx, k0, solidFields<Real>{},
-                    rowMass, rhoMin, rhoMax, u2Max
-                );
-            }
-            mass += double(rowMass);
+                    A, g, y, z, k0, hasSolid ? &sr : nullptr,
+                    rhoMin, rhoMax, u2Max
+                )
+            );
         }
     }
 
@@ -523,7 +552,6 @@ void streamCollideAAPlanes
     solidPlaneSource& source
 )
 {
-    constexpr int Q = L::Q;
     const collisionConstants<Real> k0 =
         collisionConstants<Real>::template make<Forced>(rates, F);
     const std::ptrdiff_t nxy = std::ptrdiff_t(g.nx)*g.ny;
@@ -545,26 +573,15 @@ void streamCollideAAPlanes
         };
         for (int y = 0; y < g.ny; ++y)
         {
-            Real* p[Q];
-            rowPointers<L, Odd>(A, g, y, z, p);
-            Real rowMass = 0;
-            if (solidRows[y])
-            {
-                collideRow<L, Real, Odd, Forced, Stats, true>
+            const solidFields<Real> sr = plane.at(std::ptrdiff_t(y)*g.nx);
+            mass += double
+            (
+                sweepRow<L, Real, Odd, Forced, Stats>
                 (
-                    p, g.nx, k0, plane.at(std::ptrdiff_t(y)*g.nx),
-                    rowMass, rhoMin, rhoMax, u2Max
-                );
-            }
-            else
-            {
-                collideRow<L, Real, Odd, Forced, Stats, false>
-                (
-                    p, g.nx, k0, solidFields<Real>{},
-                    rowMass, rhoMin, rhoMax, u2Max
-                );
-            }
-            mass += double(rowMass);
+                    A, g, y, z, k0, solidRows[y] ? &sr : nullptr,
+                    rhoMin, rhoMax, u2Max
+                )
+            );
         }
         source.endPlane(z);
     }
