@@ -13,6 +13,9 @@
 namespace
 {
 
+//- Doubles in the widest vector register the build targets
+constexpr int simdPad = 8;
+
 //- i modulo n in [0, n)
 inline int wrapIndex(const int i, const int n)
 {
@@ -159,7 +162,7 @@ void Foam::coupling::particleImprint::imprintPlane
 
     // Room for every cell of the part's bounding rectangle
     const std::size_t bound =
-        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2);
+        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2) + simdPad;
     if (plane.x.size() < bound)
     {
         plane.x.resize(bound);
@@ -251,8 +254,16 @@ void Foam::coupling::particleImprint::imprintPlane
     }
     part.row1 = rows.size();
 
-    // 2. The cut cells' fractions, all at once
-    fraction_.planeFractions(xCut, yCut, nCut, dz, r, plane.cut.data());
+    // 2. The cut cells' fractions, all at once; the list padded to whole
+    //    vectors with copies of its last cell, so that no cell is left to
+    //    a scalar remainder loop
+    const label nPadded = (nCut + simdPad - 1)/simdPad*simdPad;
+    for (label m = nCut; m < nPadded; ++m)
+    {
+        xCut[m] = xCut[nCut - 1];
+        yCut[m] = yCut[nCut - 1];
+    }
+    fraction_.planeFractions(xCut, yCut, nPadded, dz, r, plane.cut.data());
 
     // 3. Each row's fractions in cell order, and gamma and gamma u_s,
     //    u_s = v + omega x (rx, dy, dz), added to the plane's sums
