@@ -13,9 +13,6 @@
 namespace
 {
 
-//- Doubles in the widest vector register the build targets
-constexpr int simdPad = 8;
-
 //- i modulo n in [0, n)
 inline int wrapIndex(const int i, const int n)
 {
@@ -161,8 +158,9 @@ void Foam::coupling::particleImprint::imprintPlane
     const int j1 = int(std::floor(c.y() + ry));
 
     // Room for every cell of the part's bounding rectangle
+    const label batch = fraction_.batch();
     const std::size_t bound =
-        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2) + simdPad;
+        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2) + batch;
     if (plane.x.size() < bound)
     {
         plane.x.resize(bound);
@@ -254,10 +252,9 @@ void Foam::coupling::particleImprint::imprintPlane
     }
     part.row1 = rows.size();
 
-    // 2. The cut cells' fractions, all at once; the list padded to whole
-    //    vectors with copies of its last cell, so that no cell is left to
-    //    a scalar remainder loop
-    const label nPadded = (nCut + simdPad - 1)/simdPad*simdPad;
+    // 2. The cut cells' fractions, all at once; the list padded with
+    //    copies of its last cell to the model's batch
+    const label nPadded = (nCut + batch - 1)/batch*batch;
     for (label m = nCut; m < nPadded; ++m)
     {
         xCut[m] = xCut[nCut - 1];

@@ -44,6 +44,14 @@ public:
 
     virtual scalar partialFraction(const vector& d, const scalar R) const;
 
+    //- The doubles of one AVX-512 register: no cell is left to the
+    //  loop's scalar remainder, where the square root and the divisions
+    //  cost most
+    virtual label batch() const
+    {
+        return 8;
+    }
+
     //- Branch-free and vectorised over the cells
     virtual void planeFractions
     (

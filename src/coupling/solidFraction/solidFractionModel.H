@@ -120,6 +120,14 @@ public:
         //- Fraction of a cell that the sphere surface may cut
         virtual scalar partialFraction(const vector& d, const scalar R) const = 0;
 
+        //- The multiple of cells that planeFractions runs fastest on: a
+        //  caller may pad its list to it (the padded cells' results are
+        //  not used). 1 unless the model is vectorised
+        virtual label batch() const
+        {
+            return 1;
+        }
+
         //- clippedFraction of the n cells of a plane centred at (x[m], y[m],
         //  z) from the sphere centre, into gamma; one call per plane keeps
         //  the per-cell work in a loop the compiler can vectorise
