@@ -13,6 +13,31 @@
 namespace
 {
 
+//- Cells listed at once by listCut
+constexpr int cutBlock = 4;
+
+//- The centres x = i + 1/2 - cx, y of the cells i0 .. i0 + n - 1 into x
+//  and y, as whole blocks of cutBlock cells (x and y have room for them)
+inline void listCut
+(
+    const int i0,
+    const int n,
+    const Foam::scalar cx,
+    const Foam::scalar dy,
+    Foam::scalar* __restrict__ x,
+    Foam::scalar* __restrict__ y
+)
+{
+    for (int m0 = 0; m0 < n; m0 += cutBlock)
+    {
+        for (int m = m0; m < m0 + cutBlock; ++m)
+        {
+            x[m] = (i0 + m) + 0.5 - cx;
+            y[m] = dy;
+        }
+    }
+}
+
 //- i modulo n in [0, n)
 inline int wrapIndex(const int i, const int n)
 {
@@ -160,7 +185,8 @@ void Foam::coupling::particleImprint::imprintPlane
     // Room for every cell of the part's bounding rectangle
     const label batch = fraction_.batch();
     const std::size_t bound =
-        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2) + batch;
+        std::size_t(j1 - j0 + 1)*std::size_t(2*std::ceil(r) + 2)
+      + batch + cutBlock;
     if (plane.x.size() < bound)
     {
         plane.x.resize(bound);
@@ -239,16 +265,13 @@ void Foam::coupling::particleImprint::imprintPlane
         plane.rowHit[jj] = 1;
         nCells += i1 - i0 + 1;
 
-        for (int i = i0; i < a; ++i, ++nCut)
-        {
-            xCut[nCut] = i + 0.5 - c.x();
-            yCut[nCut] = dy;
-        }
-        for (int i = b + 1; i <= i1; ++i, ++nCut)
-        {
-            xCut[nCut] = i + 0.5 - c.x();
-            yCut[nCut] = dy;
-        }
+        // The cut cells at both ends, usually a few: listed as whole
+        // blocks of cutBlock (the lists have room), so that the loops run
+        // a fixed count instead of mispredicting their exits row after row
+        listCut(i0, a - i0, c.x(), dy, xCut + nCut, yCut + nCut);
+        nCut += a - i0;
+        listCut(b + 1, i1 - b, c.x(), dy, xCut + nCut, yCut + nCut);
+        nCut += i1 - b;
     }
     part.row1 = rows.size();
 
