@@ -324,7 +324,9 @@ void Foam::coupling::particleImprint::imprintPlane
                 double* __restrict__ Y = G + 2*nxy;
                 double* __restrict__ Z = G + 3*nxy;
                 const scalar rx0 = lo + 0.5 - c.x();
-                #pragma omp simd
+                // (4 lanes: runs of about 5 cells would leave 8-lane
+                // vectors to the scalar remainder loop)
+                #pragma omp simd simdlen(4)
                 for (int m = 0; m < len; ++m)
                 {
                     const scalar gi = gam[m];
