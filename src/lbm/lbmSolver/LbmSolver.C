@@ -129,25 +129,45 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
         }
     }
 
-    // Runs of consecutive addresses (rows of a ghost plane, cells along a
-    // wall): the passes then stream through memory
-    std::sort(periodicLinks.begin(), periodicLinks.end());
+    // Runs of equally spaced addresses with one shift from image to ghost
+    // (rows of a ghost plane, and the ghost columns of a periodic x, one
+    // row apart): the passes then stream through memory. Grouped by the
+    // shift, in address order within a group
+    std::sort
+    (
+        periodicLinks.begin(),
+        periodicLinks.end(),
+        [](const std::pair<std::ptrdiff_t, std::ptrdiff_t>& a,
+           const std::pair<std::ptrdiff_t, std::ptrdiff_t>& b)
+        {
+            const std::ptrdiff_t sa = a.first - a.second;
+            const std::ptrdiff_t sb = b.first - b.second;
+            return sa < sb || (sa == sb && a.first < b.first);
+        }
+    );
     periodicRuns_.clear();
     for (const auto& lk : periodicLinks)
     {
-        if
-        (
-            periodicRuns_.size()
-         && lk.first == periodicRuns_.back().ghost + periodicRuns_.back().length
-         && lk.second == periodicRuns_.back().image + periodicRuns_.back().length
-        )
+        if (periodicRuns_.size())
         {
-            ++periodicRuns_.back().length;
+            periodicRun& r = periodicRuns_.back();
+            const std::ptrdiff_t step = lk.first - r.ghost;
+            if (lk.first - lk.second == r.ghost - r.image)
+            {
+                if (r.length == 1)
+                {
+                    r.stride = step;
+                    ++r.length;
+                    continue;
+                }
+                if (step == r.length*r.stride)
+                {
+                    ++r.length;
+                    continue;
+                }
+            }
         }
-        else
-        {
-            periodicRuns_.push_back({lk.first, lk.second, 1});
-        }
+        periodicRuns_.push_back({lk.first, lk.second, 1, 1});
     }
 
     wallRuns_.setSize(wallLinks.size());
@@ -198,13 +218,29 @@ void Foam::lbm::LbmSolver<L, Real>::boundaries()
         Real* __restrict__ g = f + pr[k].ghost;
         Real* __restrict__ im = f + pr[k].image;
         const std::ptrdiff_t n = pr[k].length;
-        if (Fill)
+        const std::ptrdiff_t s = pr[k].stride;
+        if (s == 1)
         {
-            for (std::ptrdiff_t j = 0; j < n; ++j) { g[j] = im[j]; }
+            if (Fill)
+            {
+                for (std::ptrdiff_t j = 0; j < n; ++j) { g[j] = im[j]; }
+            }
+            else
+            {
+                for (std::ptrdiff_t j = 0; j < n; ++j) { im[j] = g[j]; }
+            }
         }
         else
         {
-            for (std::ptrdiff_t j = 0; j < n; ++j) { im[j] = g[j]; }
+            const std::ptrdiff_t end = n*s;
+            if (Fill)
+            {
+                for (std::ptrdiff_t j = 0; j < end; j += s) { g[j] = im[j]; }
+            }
+            else
+            {
+                for (std::ptrdiff_t j = 0; j < end; j += s) { im[j] = g[j]; }
+            }
         }
     }
 

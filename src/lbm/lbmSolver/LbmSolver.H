@@ -85,13 +85,16 @@ class LbmSolver
         //- Force on each wall in the last step
         List<vector> wallForces_;
 
-        //- Periodic links in runs of consecutive slots: ghost and image
-        //  (slot-resolved indices) of the first, and the run length
+        //- Periodic links in runs of equally spaced slots: ghost and image
+        //  (slot-resolved indices) of the first, the run length and the
+        //  spacing (1 along a ghost row, one row along a ghost column of
+        //  a periodic x, whose links would otherwise be single slots)
         struct periodicRun
         {
             std::ptrdiff_t ghost;
             std::ptrdiff_t image;
             std::ptrdiff_t length;
+            std::ptrdiff_t stride;
         };
         std::vector<periodicRun> periodicRuns_;
 
