@@ -296,8 +296,11 @@ void Foam::dem::demSolver::step(const scalar dt)
     bool rebuild = false;
 
     // One parallel region per step; each thread keeps to its particle
-    // range of the neighbour list, so the result is deterministic
-    #pragma omp parallel num_threads(nT)
+    // range of the neighbour list, so the result is deterministic. One
+    // thread runs the same body without a region (its barriers and
+    // singles are then trivial): opening even a one-thread region costs
+    // about 1 us here, a tenth of a small cloud's step
+    auto stepBody = [&]()
     {
         const int t = omp_get_thread_num();
 
@@ -445,6 +448,16 @@ void Foam::dem::demSolver::step(const scalar dt)
                 }
             }
         }
+    };
+
+    if (nT > 1)
+    {
+        #pragma omp parallel num_threads(nT)
+        stepBody();
+    }
+    else
+    {
+        stepBody();
     }
 
     model_->mergeStatistics(s);
