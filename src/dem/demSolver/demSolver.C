@@ -298,8 +298,9 @@ void Foam::dem::demSolver::step(const scalar dt)
     // One parallel region per step; each thread keeps to its particle
     // range of the neighbour list, so the result is deterministic. One
     // thread runs the same body without a region (its barriers and
-    // singles are then trivial): opening even a one-thread region costs
-    // about 1 us here, a tenth of a small cloud's step
+    // singles are then trivial): opening even a one-thread region cost
+    // about 6 us per step on a 2-core VM, a third of the step of 400
+    // particles
     auto stepBody = [&]()
     {
         const int t = omp_get_thread_num();
