@@ -65,7 +65,7 @@ inline void forRuns(int lo, const int hi, const int n, const bool periodic, Func
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-template<class Real, class RowStart>
+template<bool Inverse, class Real, class RowStart>
 void Foam::coupling::particleImprint::writePlane
 (
     planeData& plane,
@@ -124,7 +124,7 @@ void Foam::coupling::particleImprint::writePlane
             const bool covered = Gi > 0;
             const double inv = 1/(covered ? Gi : 1.0);
             const double Gc = Gi < 1 ? Gi : 1;
-            G[i] = Gi;
+            G[i] = Inverse ? inv : Gi;
             sB[i] = Real(B(Gc));
             sx[i] = Real(X[i]*inv);
             sy[i] = Real(Y[i]*inv);
@@ -424,7 +424,7 @@ void Foam::coupling::particleImprint::imprintAll()
         imprintParts(plane, sums);
         plane.nCovered = 0;
         plane.volume = 0;
-        writePlane<Real>
+        writePlane<false, Real>
         (
             plane, sums, s, g.blockSize, gammaSum_.data(),
             [&](const int jj) { return g.index(0, jj, kk); },
@@ -450,7 +450,7 @@ void Foam::coupling::particleImprint::sumPlaneStatistics()
 }
 
 
-template<class Real, class RowStart>
+template<bool Inverse, class Real, class RowStart>
 void Foam::coupling::particleImprint::partForces
 (
     const planePart& part,
@@ -491,9 +491,11 @@ void Foam::coupling::particleImprint::partForces
                 // saves)
                 for (int m = 0; m < len; ++m)
                 {
-                    // gamma_p > 0 implies a positive sum
+                    // gamma_p > 0 implies a positive sum; its inverse
+                    // is the one writePlane takes (the same rounding)
                     const double Gm = G[m];
-                    const double share = gam[m]/(Gm > 0 ? Gm : 1.0);
+                    const double inv = Inverse ? Gm : 1/(Gm > 0 ? Gm : 1.0);
+                    const double share = gam[m]*inv;
                     const double fx = share*Fx[m];
                     const double fy = share*Fy[m];
                     const double fz = share*Fz[m];
@@ -579,7 +581,7 @@ void Foam::coupling::particleImprint::gather
                     __builtin_prefetch(gammaSum_.data() + idx);
                 }
             }
-            partForces<Real>
+            partForces<false, Real>
             (
                 part, planes_[kk], F, bs, gammaSum_.data(),
                 [](const rowSpan& row) { return row.base; }
@@ -610,7 +612,7 @@ void* Foam::coupling::particleImprint::beginPlaneT
     plane.nCovered = 0;
     plane.volume = 0;
     const int nx = g.nx;
-    writePlane<Real>
+    writePlane<true, Real>
     (
         plane, sums, buf, nxy, planeGamma_[t].data(),
         [nx](const int jj) { return std::ptrdiff_t(jj)*nx; },
@@ -633,7 +635,7 @@ void Foam::coupling::particleImprint::endPlaneT(const int z)
     const int nx = g.nx;
     for (const planePart& part : planes_[z].parts)
     {
-        partForces<Real>
+        partForces<true, Real>
         (
             part, planes_[z], F, nxy, planeGamma_[t].data(),
             [nx](const rowSpan& row) { return std::ptrdiff_t(row.jj)*nx; }

@@ -151,8 +151,8 @@ private:
         scalarField R_;
 
         //- Per thread: the solid fields of its plane (7 arrays of nx ny in
-        //  the solver precision, see lbm::solidPlaneSource) and the sum of
-        //  the fractions (nx ny)
+        //  the solver precision, see lbm::solidPlaneSource) and the
+        //  inverse of the sum of the fractions (nx ny, 1 where uncovered)
         std::vector<std::vector<double>> planeFields_;
         std::vector<std::vector<double>> planeGamma_;
 
@@ -199,13 +199,15 @@ private:
         void imprintParts(planeData& plane, double* sums);
 
         //- Write B, the mean solid velocity and the sum of the fractions
-        //  of a plane from its sums (which are left zero), row jj at
+        //  (with Inverse its inverse, 1 where uncovered, which spares the
+        //  force sums a division per cell) of a plane from its sums
+        //  (which are left zero), row jj at
         //  s + rowStart(jj) (blocks stride apart) and GS + rowStart(jj):
         //  the rows with solid now, flagged in used (ny); with clear
         //  zeros in those flagged before and not now, otherwise the rows
         //  without solid are left as they are (the kernel does not read
         //  them)
-        template<class Real, class RowStart>
+        template<bool Inverse, class Real, class RowStart>
         void writePlane
         (
             planeData& plane,
@@ -221,9 +223,10 @@ private:
         ) const;
 
         //- The force and torque of a plane part from the cell forces F
-        //  (blocks stride apart) and sums of fractions GS, row r at
+        //  (blocks stride apart) and sums of fractions GS (with Inverse
+        //  their inverses, as writePlane<true> writes them), row r at
         //  rowStart(r)
-        template<class Real, class RowStart>
+        template<bool Inverse, class Real, class RowStart>
         void partForces
         (
             const planePart& part,
