@@ -51,7 +51,11 @@ Description
 #define streamCollideAA_H
 
 #include "latticeDescriptor.H"
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
+#include <omp.h>
 
 namespace Foam
 {
@@ -535,12 +539,109 @@ void streamCollideAA
 }
 
 
+//- Planes handed to the threads of a sweep: each thread owns a contiguous
+//  range and takes its planes from the front; a thread whose range is
+//  done takes planes from the back of the range with the most left, so
+//  that the threads finish together while sweeping neighbouring planes
+//  (whose streaming writes into each other) only where ranges meet
+class planeRanges
+{
+    //- Per range the next plane from the front and the end, packed so
+    //  that one compare-and-swap takes a plane from either side; padded
+    //  to a cache line each, so that the threads do not share one
+    struct range
+    {
+        std::atomic<std::uint64_t> loHi;
+        char pad[64 - sizeof(std::atomic<std::uint64_t>)];
+    };
+
+    std::vector<range> ranges_;
+
+    static std::uint64_t pack(const std::uint32_t lo, const std::uint32_t hi)
+    {
+        return (std::uint64_t(hi) << 32) | lo;
+    }
+
+public:
+
+    //- nT ranges of about nz/nT planes
+    planeRanges(const int nz, const int nT)
+    :
+        ranges_(nT)
+    {
+        for (int t = 0; t < nT; ++t)
+        {
+            ranges_[t].loHi.store
+            (
+                pack(std::uint32_t(std::int64_t(nz)*t/nT),
+                     std::uint32_t(std::int64_t(nz)*(t + 1)/nT)),
+                std::memory_order_relaxed
+            );
+        }
+    }
+
+    //- The next plane for the thread owning range t, -1 when none is left
+    int next(const int t)
+    {
+        // Its own range, from the front
+        std::atomic<std::uint64_t>& own = ranges_[t].loHi;
+        std::uint64_t v = own.load(std::memory_order_relaxed);
+        while (std::uint32_t(v) < std::uint32_t(v >> 32))
+        {
+            if (own.compare_exchange_weak(v, v + 1, std::memory_order_relaxed))
+            {
+                return int(std::uint32_t(v));
+            }
+        }
+
+        // Then from the back of the range with the most left
+        for (;;)
+        {
+            int victim = -1;
+            std::uint32_t most = 0;
+            std::uint64_t vv = 0;
+            for (std::size_t r = 0; r < ranges_.size(); ++r)
+            {
+                const std::uint64_t w =
+                    ranges_[r].loHi.load(std::memory_order_relaxed);
+                const std::uint32_t lo = std::uint32_t(w), hi = std::uint32_t(w >> 32);
+                if (hi > lo && hi - lo > most)
+                {
+                    most = hi - lo;
+                    victim = int(r);
+                    vv = w;
+                }
+            }
+            if (victim < 0)
+            {
+                return -1;
+            }
+            const std::uint32_t hi = std::uint32_t(vv >> 32);
+            if
+            (
+                ranges_[victim].loHi.compare_exchange_weak
+                (
+                    vv, pack(std::uint32_t(vv), hi - 1),
+                    std::memory_order_relaxed
+                )
+            )
+            {
+                return int(hi - 1);
+            }
+        }
+    }
+};
+
+
 //- The same step with the solid fields of each plane from a
-//  solidPlaneSource: planes are swept whole by one thread each, taken in
-//  turn in runs of 8 neighbouring planes (the source's work per plane
-//  varies with the particles in it; single planes, with the threads on
-//  neighbouring planes that the streaming of each writes into, made the
-//  coupled step 2 to 10 % slower)
+//  solidPlaneSource: planes are swept whole by one thread each, in the
+//  threads' contiguous ranges, the last ones taken over by whichever
+//  thread is free (planeRanges). The source's work per plane varies with
+//  the particles in it, and the host's cores with their load: chunks of 8
+//  planes handed out in turn left one thread idle for about 0.4 ms of a
+//  2.4 ms sweep at phi = 0.3; single planes, with the threads on
+//  neighbouring planes, made the imprint slower. The mass is summed in
+//  plane order (planeMass, nz values): the same whoever swept each plane
 template<class L, class Real, bool Odd, bool Forced, bool Stats>
 void streamCollideAAPlanes
 (
@@ -549,45 +650,60 @@ void streamCollideAAPlanes
     const relaxationRates<Real> rates,
     const Real F[3],
     kernelStats& stats,
-    solidPlaneSource& source
+    solidPlaneSource& source,
+    double* planeMass
 )
 {
     const collisionConstants<Real> k0 =
         collisionConstants<Real>::template make<Forced>(rates, F);
     const std::ptrdiff_t nxy = std::ptrdiff_t(g.nx)*g.ny;
 
-    double mass = 0;
     Real rhoMin = Real(1e30);
     Real rhoMax = Real(-1e30);
     Real u2Max = 0;
 
-    #pragma omp parallel for schedule(dynamic, 8) \
-        reduction(+:mass) reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
-    for (int z = 0; z < g.nz; ++z)
+    const int nT = omp_get_max_threads();
+    planeRanges planes(g.nz, nT);
+
+    #pragma omp parallel num_threads(nT) \
+        reduction(min:rhoMin) reduction(max:rhoMax,u2Max)
     {
-        const char* solidRows = nullptr;
-        Real* b = static_cast<Real*>(source.beginPlane(z, solidRows));
-        const solidFields<Real> plane
+        // (a team smaller than asked for leaves ranges to be taken over)
+        const int t = omp_get_thread_num();
+        for (int z = planes.next(t); z >= 0; z = planes.next(t))
         {
-            b, {b + nxy, b + 2*nxy, b + 3*nxy}, {b + 4*nxy, b + 5*nxy, b + 6*nxy}
-        };
-        for (int y = 0; y < g.ny; ++y)
-        {
-            const solidFields<Real> sr = plane.at(std::ptrdiff_t(y)*g.nx);
-            mass += double
-            (
-                sweepRow<L, Real, Odd, Forced, Stats>
+            const char* solidRows = nullptr;
+            Real* b = static_cast<Real*>(source.beginPlane(z, solidRows));
+            const solidFields<Real> plane
+            {
+                b, {b + nxy, b + 2*nxy, b + 3*nxy},
+                {b + 4*nxy, b + 5*nxy, b + 6*nxy}
+            };
+            double mass = 0;
+            for (int y = 0; y < g.ny; ++y)
+            {
+                const solidFields<Real> sr = plane.at(std::ptrdiff_t(y)*g.nx);
+                mass += double
                 (
-                    A, g, y, z, k0, solidRows[y] ? &sr : nullptr,
-                    rhoMin, rhoMax, u2Max
-                )
-            );
+                    sweepRow<L, Real, Odd, Forced, Stats>
+                    (
+                        A, g, y, z, k0, solidRows[y] ? &sr : nullptr,
+                        rhoMin, rhoMax, u2Max
+                    )
+                );
+            }
+            source.endPlane(z);
+            planeMass[z] = mass;
         }
-        source.endPlane(z);
     }
 
     if (Stats)
     {
+        double mass = 0;
+        for (int z = 0; z < g.nz; ++z)
+        {
+            mass += planeMass[z];
+        }
         storeStats(stats, mass, rhoMin, rhoMax, u2Max);
     }
 }

@@ -308,8 +308,14 @@ void Foam::lbm::LbmSolver<L, Real>::kernel()
     if (solid_.size() && solidPlanes_)
     {
         measure
-      ? streamCollideAAPlanes<L, Real, Odd, Forced, true>(f, grid_, r, F, stats_, *solidPlanes_)
-      : streamCollideAAPlanes<L, Real, Odd, Forced, false>(f, grid_, r, F, stats_, *solidPlanes_);
+      ? streamCollideAAPlanes<L, Real, Odd, Forced, true>
+        (
+            f, grid_, r, F, stats_, *solidPlanes_, planeMass_.data()
+        )
+      : streamCollideAAPlanes<L, Real, Odd, Forced, false>
+        (
+            f, grid_, r, F, stats_, *solidPlanes_, planeMass_.data()
+        );
     }
     else if (solid_.size())
     {
@@ -558,6 +564,7 @@ void Foam::lbm::LbmSolver<L, Real>::enableSolid()
         solid_.resize(std::size_t(4)*grid_.blockSize);
         solidForce_.resize(std::size_t(3)*grid_.blockSize);
         solidRows_.assign(std::size_t(grid_.ny)*grid_.nz, 1);
+        planeMass_.assign(grid_.nz, 0.0);
     }
 }
 

@@ -72,6 +72,9 @@ class LbmSolver
         //  and solidForce_), if set
         solidPlaneSource* solidPlanes_ = nullptr;
 
+        //- Each plane's mass in a sweep by planes (summed in plane order)
+        std::vector<double> planeMass_;
+
         //- Steps since initialisation, and of the snapshot
         label nSteps_;
         label snapshotSteps_;
