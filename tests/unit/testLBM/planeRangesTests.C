@@ -13,19 +13,18 @@ namespace
 {
 
 // The planes each thread of a team of nTeam took from nT ranges of nz
-// planes, in the order it took them
+// planes, as the kernel takes them: thread t asks for range t only, so
+// with fewer threads than ranges the rest must be taken over
 std::vector<std::vector<int>> sweep(const int nz, const int nT, const int nTeam)
 {
     planeRanges planes(nz, nT);
-    std::vector<std::vector<int>> taken(nT);
+    std::vector<std::vector<int>> taken(nTeam);
     #pragma omp parallel num_threads(nTeam)
     {
-        for (int r = omp_get_thread_num(); r < nT; r += omp_get_num_threads())
+        const int t = omp_get_thread_num();
+        for (int z = planes.next(t); z >= 0; z = planes.next(t))
         {
-            for (int z = planes.next(r); z >= 0; z = planes.next(r))
-            {
-                taken[r].push_back(z);
-            }
+            taken[t].push_back(z);
         }
     }
     return taken;
@@ -44,6 +43,10 @@ TEST(PlaneRanges, eachPlaneOnce)
         {
             for (const int nTeam : {1, 2, nT})
             {
+                if (nTeam > nT)
+                {
+                    continue;   // a thread without a range of its own
+                }
                 for (int repeat = 0; repeat < 10; ++repeat)
                 {
                     std::vector<int> count(nz, 0);
