@@ -21,7 +21,11 @@ Description
     phi <phi> cellsPerDiameter <n> coupled/fluid <ratio>
     \endverbatim
     (the median over the repeats of each coupled repeat against the fluid
-    repeat before it) and the split of the coupled step.
+    repeat before it) and the split of the coupled step, in ms and in
+    fluid steps (the mean over the coupled steps against the median
+    fluid step), with the sum of the partially saturated fluid step and the
+    DEM sub-steps: the least the ratio could be with an imprint and force
+    sums that cost nothing.
 
 Usage
     \b lbmDemBenchmark [OPTION]
@@ -247,12 +251,25 @@ int main(int argc, char *argv[])
         }
 
         const demParticles& p = refCast<const demParticles>(particles());
+        const FixedList<scalar, 4> split =
+            refCast<const lbmDemCoupling>(coupling()).stepSeconds();
+        const double tAlone = median(tFluid);
         Info<< "# phi " << phi << ": " << p.cloud().size() << " particles, "
             << p.nSubCycles() << " DEM sub-steps per lattice step; fluid "
-            << 1e3*median(tFluid) << " ms/step, coupled "
+            << 1e3*tAlone << " ms/step, coupled "
             << 1e3*median(tCoupled) << " ms/step; coupled split: ";
         coupling->report(Info);
         Info<< nl;
+
+        // The same split in fluid steps: the partially saturated fluid
+        // step and the DEM alone set a floor under the ratio that no
+        // imprint or force sum, however fast, can lower
+        Info<< "# phi " << phi << " split in fluid steps: imprint "
+            << setprecision(3) << split[0]/tAlone << ", fluid "
+            << split[1]/tAlone << ", forces " << split[2]/tAlone
+            << ", particles " << split[3]/tAlone
+            << "; fluid + particles " << (split[1] + split[3])/tAlone
+            << setprecision(6) << nl;
 
         Info<< "phi " << phi << " cellsPerDiameter " << cells
             << " coupled/fluid " << setprecision(3)

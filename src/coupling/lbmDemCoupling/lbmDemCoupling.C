@@ -401,6 +401,17 @@ void Foam::lbmDemCoupling::evolve()
 }
 
 
+Foam::FixedList<Foam::scalar, 4> Foam::lbmDemCoupling::stepSeconds() const
+{
+    FixedList<scalar, 4> s(Zero);
+    for (label i = 0; reportSteps_ > 0 && i < 4; ++i)
+    {
+        s[i] = seconds_[i]/reportSteps_;
+    }
+    return s;
+}
+
+
 void Foam::lbmDemCoupling::report(Ostream& os) const
 {
     const scalar total = seconds_[0] + seconds_[1] + seconds_[2] + seconds_[3];

@@ -195,6 +195,12 @@ public:
 
             bool fixedParticles() const { return fixedParticles_; }
 
+            //- Mean seconds per step since the last report of the
+            //  imprint, the fluid step (partially saturated sweep and
+            //  boundaries, less what the imprint and the forces take
+            //  inside it), the forces and the DEM sub-steps
+            FixedList<scalar, 4> stepSeconds() const;
+
 
         // solverModule
 
