@@ -414,20 +414,21 @@ Foam::FixedList<Foam::scalar, 4> Foam::lbmDemCoupling::stepSeconds() const
 
 void Foam::lbmDemCoupling::report(Ostream& os) const
 {
-    const scalar total = seconds_[0] + seconds_[1] + seconds_[2] + seconds_[3];
+    const FixedList<scalar, 4> perStep = stepSeconds();
+    const scalar total = perStep[0] + perStep[1] + perStep[2] + perStep[3];
     const lbm::latticeDomain& d = fluid_.domain();
 
     os  << "covered cells " << imprint_->nCovered()
         << ", solid fraction " << imprint_->solidVolume()/d.nCells();
-    if (total > 0 && reportSteps_ > 0)
+    if (total > 0)
     {
         const char* parts[4] = {"imprint", "fluid", "forces", "particles"};
         os  << ", ms per step:" << setprecision(3);
         for (label i = 0; i < 4; ++i)
         {
             os  << (i ? ", " : " ") << parts[i] << ' '
-                << 1e3*seconds_[i]/reportSteps_ << " ("
-                << 100*seconds_[i]/total << "%)";
+                << 1e3*perStep[i] << " ("
+                << 100*perStep[i]/total << "%)";
         }
         os  << setprecision(6);
     }

@@ -219,6 +219,7 @@ void Foam::lbm::LbmSolver<L, Real>::boundaries()
         Real* __restrict__ im = f + pr[k].image;
         const std::ptrdiff_t n = pr[k].length;
         const std::ptrdiff_t s = pr[k].stride;
+        // Contiguous runs (the ghost rows) apart: their copies vectorise
         if (s == 1)
         {
             if (Fill)
