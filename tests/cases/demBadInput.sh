@@ -41,7 +41,7 @@ setEntry e15/$p contactModel/restitution 1.5
 expectRefusal e15 "restitution 1.5" "particlesProperties" "'restitution' = 1.5 is out of range"
 
 copyCase dem/dryShear eWall
-setEntry eWall/$p walls/top/contact "{ restitution 1.2; }"
+addEntry eWall/$p contactModel/wallContact "{ top { restitution 1.2; } }"
 cp "$tutorials/dem/dryShear/system/createParticlesDict" eWall/system/
 createParticles -case eWall > /dev/null 2>&1 || fail "createParticles (eWall)"
 expectRefusal eWall "wall restitution 1.2" "particlesProperties" "restitution"

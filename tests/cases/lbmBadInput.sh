@@ -43,6 +43,7 @@ refuse()
 }
 
 props=constant/fluidProperties
+box=constant/boxProperties
 fileOf='fluidProperties'
 
 refuse unknownCollision "Unknown collision type MRTX" \
@@ -77,16 +78,16 @@ refuse twoStepKeys "Give exactly one of 'tau'" \
     "foamDictionary $props -entry deltaT -add 1e-7 > /dev/null"
 
 refuse notWholeCells "is not a whole number of cells" \
-    "foamDictionary $props -entry L -set '(8.5e-5 8e-5 1.6e-4)' > /dev/null"
+    "foamDictionary $box -entry L -set '(8.5e-5 8e-5 1.6e-4)' > /dev/null"
 
 refuse openFace "Face yMin is neither periodic nor a wall" \
-    "foamDictionary $props -entry periodic -set '(x)' > /dev/null"
+    "foamDictionary $box -entry periodic -set '(x)' > /dev/null"
 
 refuse normalWall "moves normal to its face" \
-    "foamDictionary $props -entry walls/top/U -set '(0.1 0 0.01)' > /dev/null"
+    "foamDictionary $box -entry walls/top/U -set '(0.1 0 0.01)' > /dev/null"
 
 refuse unknownFace "Entry 'face' = zTop is not a valid choice" \
-    "foamDictionary $props -entry walls/top/face -set zTop > /dev/null"
+    "foamDictionary $box -entry walls/top/face -set zTop > /dev/null"
 
 refuse badMagic "Entry 'magic' = -0.1 is out of range" \
     "foamDictionary $props -entry collision -set '{ type TRT; magic -0.1; }' > /dev/null"

@@ -34,7 +34,7 @@ make()
     setEntry "$1/constant/fluidProperties" collision "$3"
     setEntry "$1/constant/fluidProperties" precision "$4"
     setEntry "$1/constant/fluidProperties" tau "$5"
-    setEntry "$1/constant/fluidProperties" L "(1e-5 1e-5 1.6e-4)"
+    setEntry "$1/constant/boxProperties" L "(1e-5 1e-5 1.6e-4)"
     setEntry "$1/system/controlDict" endTime "$6"
     setEntry "$1/system/controlDict" writeInterval "$6"
     runCase "$1" || fail "$1 run failed: $(tail -5 "$1/log.lbmDemFoam")"

@@ -38,11 +38,12 @@ refuse overlap "Particles overlap at the start by up to" \
              s|diameter    1(8e-5);|diameter 2(8e-5 8e-5);|; s|velocity    1((0 0 0));|velocity 2((0 0 0) (0 0 0));|' 0/particles/initial"
 grep -q "couplingProperties" overlap/log.lbmDemFoam || fail "overlap: file not named"
 
-refuse boxMismatch "must share the box and its walls" \
-    "foamDictionary constant/particlesProperties -entry L -set '(4e-4 4e-4 3.3e-4)' > /dev/null"
-
-refuse wallMismatch "moves at .* m/s \(fluid\) and" \
-    "foamDictionary constant/particlesProperties -entry walls/top/U -set '(0.2 0 0)' > /dev/null"
+# The box is written once, in constant/boxProperties: a module file that
+# still has box entries (a case from before) is refused with the fix
+refuse boxInModule "The box \(L, periodic, walls\) is written once per case" \
+    "foamDictionary constant/particlesProperties -entry L -add '(4e-4 4e-4 3.3e-4)' > /dev/null"
+grep -q "particlesProperties" boxInModule/log.lbmDemFoam || fail "boxInModule: file not named"
+grep -q "constant/boxProperties" boxInModule/log.lbmDemFoam || fail "boxInModule: the box file not named"
 
 refuse subCycles "subCycles 2 gives DEM steps of .* above t_c/10" \
     "foamDictionary constant/couplingProperties -entry subCycles -add 2 > /dev/null"

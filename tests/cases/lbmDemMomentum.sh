@@ -9,12 +9,9 @@
 
 copyCase lbmDem/freeSphereShear c
 p=c/constant
-for f in fluidProperties particlesProperties
-do
-    setEntry $p/$f L "(2.4e-4 2.4e-4 2.4e-4)"
-    setEntry $p/$f periodic "(x y z)"
-    removeEntry $p/$f walls
-done
+setEntry $p/boxProperties L "(2.4e-4 2.4e-4 2.4e-4)"
+setEntry $p/boxProperties periodic "(x y z)"
+removeEntry $p/boxProperties walls
 setEntry $p/fluidProperties initialFlow uniform
 mkdir -p c/0/particles
 cat > c/0/particles/initial <<'DICT'

@@ -17,7 +17,7 @@ run()
     copyCase lbm/poiseuille "$1"
     setEntry "$1/constant/fluidProperties" collision "$2"
     setEntry "$1/constant/fluidProperties" dx "$dx"
-    setEntry "$1/constant/fluidProperties" L "($dx $dx $H)"
+    setEntry "$1/constant/boxProperties" L "($dx $dx $H)"
     setEntry "$1/constant/fluidProperties" writeVTK no
     setEntry "$1/system/controlDict" writeInterval 0.008
     runCase "$1" || fail "$1 run failed: $(tail -5 "$1/log.lbmDemFoam")"

@@ -8,7 +8,7 @@
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
 copyCase lbm/couette c
-setEntry c/constant/fluidProperties L "(1e-5 1e-5 1.6e-4)"
+setEntry c/constant/boxProperties L "(1e-5 1e-5 1.6e-4)"
 setEntry c/system/controlDict endTime 0.008
 setEntry c/system/controlDict writeInterval 0.004
 runCase c || fail "run failed"

@@ -14,8 +14,8 @@
 # Edge of the envelope: tau 0.506 and Ma 0.29 together (Re 1360)
 copyCase lbm/couette edge
 setEntry edge/constant/fluidProperties tau 0.506
-setEntry edge/constant/fluidProperties walls/top/U "(150 0 0)"
-setEntry edge/constant/fluidProperties L "(1e-5 1e-5 1.6e-4)"
+setEntry edge/constant/boxProperties walls/top/U "(150 0 0)"
+setEntry edge/constant/boxProperties L "(1e-5 1e-5 1.6e-4)"
 setEntry edge/constant/fluidProperties writeVTK no
 setEntry edge/system/controlDict endTime 0.006
 setEntry edge/system/controlDict writeInterval 0.006
@@ -34,9 +34,9 @@ p=cavity/constant/fluidProperties
 setEntry $p collision BGK
 removeEntry $p tau
 foamDictionary $p -entry Ma -add 0.3 > /dev/null
-setEntry $p L "(3.2e-4 3.2e-4 3.2e-4)"
-setEntry $p periodic "()"
-setEntry $p walls "{ xlo { face xMin; } xhi { face xMax; } ylo { face yMin; } yhi { face yMax; } bottom { face zMin; } top { face zMax; U (30 0 0); } }"
+setEntry cavity/constant/boxProperties L "(3.2e-4 3.2e-4 3.2e-4)"
+setEntry cavity/constant/boxProperties periodic "()"
+setEntry cavity/constant/boxProperties walls "{ xlo { face xMin; } xhi { face xMax; } ylo { face yMin; } yhi { face yMax; } bottom { face zMin; } top { face zMax; U (30 0 0); } }"
 setEntry $p writeVTK no
 foamDictionary $p -entry watchdog -add "{ snapshotInterval 4; }" > /dev/null
 removeEntry cavity/system/controlDict functions

@@ -83,14 +83,25 @@ scalar gammaN()
 }
 
 
-std::string boxDict(const scalar L, const scalar skin)
+//- The box of the benchmark (the entries of constant/boxProperties)
+std::string boxText(const scalar L)
 {
     OStringStream os;
     os.precision(12);
-    os  << "rho 1165; L (" << L << " " << L << " " << L << ");"
+    os  << "L (" << L << " " << L << " " << L << ");"
         << " periodic (x y);"
         << " walls { bottom { face zMin; } top { face zMax; U ("
-        << gammaDot*L << " 0 0); } }"
+        << gammaDot*L << " 0 0); } }";
+    return os.str();
+}
+
+
+//- The particle input (the entries of constant/particlesProperties)
+std::string particleText(const scalar skin)
+{
+    OStringStream os;
+    os.precision(12);
+    os  << "rho 1165;"
         << " contactModel { type linear; kn 1000; kt " << 2000.0/7
         << "; gammaN " << gammaN() << "; tangentialDamping 0; mu 0.5; }"
         << " stepsPerContact 50; skin " << skin << ";";
@@ -235,8 +246,9 @@ int main(int argc, char *argv[])
         (
             N*dem::randomPacking::meanVolume(Dmax, 0.8)/phi
         );
-        const dictionary dict(dictFrom(boxDict(L, skin)));
-        dem::demSolver solver(dict);
+        const dictionary dict(dictFrom(particleText(skin)));
+        const boxDomain box(dictFrom(boxText(L)));
+        dem::demSolver solver(dict, box);
 
         dem::randomPacking::settings ps;
         ps.Dmax = Dmax;
@@ -335,7 +347,13 @@ int main(int argc, char *argv[])
                 OFstream os(c/"constant/particlesProperties");
                 os  << "FoamFile { version 2.0; format ascii; class dictionary;"
                     << " object particlesProperties; }" << nl
-                    << boxDict(L, skin).c_str() << nl << "writeVTK no;" << nl;
+                    << particleText(skin).c_str() << nl << "writeVTK no;" << nl;
+            }
+            {
+                OFstream os(c/"constant"/boxDomain::dictName);
+                os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+                    << " object " << boxDomain::dictName << "; }" << nl
+                    << boxText(L).c_str() << nl;
             }
             {
                 OFstream os(c/"system/controlDict");
@@ -349,7 +367,7 @@ int main(int argc, char *argv[])
                     << "; modules { particles { libs (DEM); } }" << nl;
             }
             // The unwarmed packing, as the application starts from it
-            dem::demSolver fresh(dict);
+            dem::demSolver fresh(dict, box);
             dem::randomPacking(fresh.domain(), ps).generate(fresh.cloud());
             for (label i = 0; i < fresh.cloud().size(); ++i)
             {

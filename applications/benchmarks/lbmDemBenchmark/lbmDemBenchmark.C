@@ -43,6 +43,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "boxDomain.H"
 #include "Time.H"
 #include "OFstream.H"
 #include "lbmFluid.H"
@@ -111,23 +112,25 @@ void makeCase
         << " particles { libs (DEM); } coupling { libs (LBMDEM); } }";
     writeFile(dir/"system/controlDict", "controlDict", s.str());
 
-    const std::string box3 =
+    writeFile
+    (
+        dir/"constant"/boxDomain::dictName, boxDomain::dictName,
         "L (" + num(L) + " " + num(L) + " "
       + num(L) + "); periodic (x y);"
         " walls { bottom { face zMin; U (" + num(-U) + " 0 0); }"
-        " top { face zMax; U (" + num(U) + " 0 0); } }";
-
+        " top { face zMax; U (" + num(U) + " 0 0); } }"
+    );
     writeFile
     (
         dir/"constant/fluidProperties", "fluidProperties",
         "lattice D3Q15; collision TRT; precision double; dx "
-      + num(dx) + "; rho 1165; mu 0.0206; tau 0.8; " + box3
-      + " initialFlow couette; writeVTK no;"
+      + num(dx) + "; rho 1165; mu 0.0206; tau 0.8;"
+        " initialFlow couette; writeVTK no;"
     );
     writeFile
     (
         dir/"constant/particlesProperties", "particlesProperties",
-        "rho 1165; " + box3 + " contactModel { type linear; kn 1000;"
+        "rho 1165; contactModel { type linear; kn 1000;"
         " restitution 0.7; mu 0.5; } writeVTK no;"
     );
     writeFile

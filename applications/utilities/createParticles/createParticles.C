@@ -9,8 +9,8 @@ Group
     grpPreProcessingUtilities
 
 Description
-    Fills the box of the particle module (constant/particlesProperties:
-    L, periodic, walls) with a random packing of polydisperse spheres,
+    Fills the box of the case (constant/boxProperties: L, periodic, walls)
+    with a random packing of polydisperse spheres,
     D uniform in [alpha Dmax, Dmax], at a requested solid fraction phi,
     reproducible from a seed, with the largest overlap below maxOverlap D,
     and writes the initial particle file of the case,
@@ -70,7 +70,7 @@ Usage
 #include "Time.H"
 #include "IOdictionary.H"
 #include "inputChecks.H"
-#include "demDomain.H"
+#include "boxDomain.H"
 #include "randomPacking.H"
 #include "particleFile.H"
 #include "liggghtsInput.H"
@@ -143,7 +143,7 @@ int main(int argc, char *argv[])
         )
     );
 
-    const dem::demDomain domain(particlesDict);
+    const boxDomain domain(boxDomain::read(runTime, &particlesDict));
     const fileName out(runTime.timePath()/moduleName/"initial");
 
     if (!args.found("noPacking"))
@@ -206,7 +206,7 @@ int main(int argc, char *argv[])
         {
             FatalIOErrorInFunction(particlesDict)
                 << "The box is " << domain.L()[d] << " m between the walls"
-                << " in direction " << dem::demDomain::directionNames[d]
+                << " in direction " << boxDomain::directionNames[d]
                 << ", less than Dmax = " << s.Dmax << " m" << exit(FatalIOError);
         }
     }
@@ -276,7 +276,7 @@ int main(int argc, char *argv[])
     {
         const fileName dir(args.get<fileName>("liggghts"));
 
-        dem::demSolver solver(particlesDict);
+        dem::demSolver solver(particlesDict, domain);
         const dictionary fileDict
         (
             dem::particleFile::read(out, solver.cloud())

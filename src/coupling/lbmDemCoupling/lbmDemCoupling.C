@@ -61,76 +61,11 @@ ModuleType& Foam::lbmDemCoupling::lookupModule
 }
 
 
-void Foam::lbmDemCoupling::checkConsistency() const
-{
-    const lbm::latticeDomain& fd = fluid_.domain();
-    const dem::demDomain& pd = particles_.domain();
-    const scalar dx = fluid_.units().dx();
-
-    OStringStream os;
-    const vector Lf = dx*vector(fd.n());
-    for (direction d = 0; d < 3; ++d)
-    {
-        if (mag(Lf[d] - pd.L()[d]) > 1e-9*Lf[d])
-        {
-            os  << "    box: fluid L = " << Lf << " m, particles L = "
-                << pd.L() << " m" << nl;
-            break;
-        }
-    }
-    if (fd.periodic() != pd.periodic())
-    {
-        os  << "    periodic directions differ: fluid " << fd.periodic()
-            << ", particles " << pd.periodic() << nl;
-    }
-    for (label face = 0; face < 6; ++face)
-    {
-        const label fw = fd.faceWall(face);
-        label pw = -1;
-        forAll(pd.walls(), wi)
-        {
-            if (pd.walls()[wi].face == face)
-            {
-                pw = wi;
-            }
-        }
-        if ((fw < 0) != (pw < 0))
-        {
-            os  << "    face " << lbm::latticeDomain::faceNames[face]
-                << " is a wall for the " << (fw < 0 ? "particles" : "fluid")
-                << " only" << nl;
-        }
-        else if
-        (
-            fw >= 0
-         && mag(fd.walls()[fw].U - pd.walls()[pw].U)
-          > 1e-12*(1 + mag(fd.walls()[fw].U))
-        )
-        {
-            os  << "    wall on " << lbm::latticeDomain::faceNames[face]
-                << " moves at " << fd.walls()[fw].U << " m/s (fluid) and "
-                << pd.walls()[pw].U << " m/s (particles)" << nl;
-        }
-    }
-
-    if (!os.str().empty())
-    {
-        FatalIOErrorInFunction(dict_)
-            << "The fluid (constant/" << fluid_.name() << "Properties) and"
-            << " the particles (constant/" << particles_.name()
-            << "Properties) must share the box and its walls:" << nl
-            << os.str().c_str() << exit(FatalIOError);
-    }
-}
-
-
 Foam::scalar Foam::lbmDemCoupling::maxOverlap() const
 {
     // The touching pairs from the particle module's neighbour list, which
     // it built when it read the particles
     const dem::particleCloud& c = particles_.cloud();
-    const vector& L = particles_.domain().L();
-    const vector invL = particles_.domain().periodicInvL();
     DynamicList<labelPair> pairs;
     labelList wallContacts;
     particles_.solver().contacts(pairs, wallContacts);
@@ -139,11 +74,7 @@ Foam::scalar Foam::lbmDemCoupling::maxOverlap() const
     for (const labelPair& p : pairs)
     {
         const label i = p.first(), j = p.second();
-        vector r(c.x[j] - c.x[i]);
-        for (direction d = 0; d < 3; ++d)
-        {
-            r[d] -= L[d]*std::rint(r[d]*invL[d]);
-        }
+        const vector r(particles_.domain().minimumImage(c.x[j] - c.x[i]));
         const scalar overlap = c.radius[i] + c.radius[j] - mag(r);
         worst = max(worst, overlap/(2*min(c.radius[i], c.radius[j])));
     }
@@ -182,8 +113,6 @@ Foam::lbmDemCoupling::lbmDemCoupling
     seconds_{0, 0, 0, 0},
     reportSteps_(0)
 {
-    checkConsistency();
-
     const lbm::latticeUnits& u = fluid_.units();
     const scalar dx = u.dx();
     const scalar tau = u.tau();

@@ -25,8 +25,9 @@ Description
     and just after the kernel sweeps it, in cache); fixed spheres are
     imprinted once. The results are the same either way.
 
-    The fluid plates (moving bounce-back) and the DEM plates must be the
-    same walls: box, periodicity, faces and velocities are checked to agree.
+    Both modules read the case's one box (constant/boxProperties): the
+    fluid's moving bounce-back walls and the particles' plates are the same
+    walls by construction.
 
     Refused before the first step: particles smaller than
     minCellsPerDiameter cells (default 4: the partially saturated cells drag
@@ -144,9 +145,6 @@ class lbmDemCoupling
         //- Lookup a module by the name in couplingProperties
         template<class ModuleType>
         ModuleType& lookupModule(const word& key, const word& deflt);
-
-        //- Check that the fluid and particle boxes and walls agree
-        void checkConsistency() const;
 
         //- Largest overlap/D between particles (linked cells)
         scalar maxOverlap() const;

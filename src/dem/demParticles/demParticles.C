@@ -56,7 +56,7 @@ Foam::demParticles::demParticles
             IOobject::NO_WRITE
         )
     ),
-    solver_(dict_),
+    solver_(dict_, boxDomain::read(runTime, &dict_)),
     nSub_(1),
     dtSub_(0),
     wallForceMean_(solver_.domain().walls().size(), Zero),

@@ -54,18 +54,12 @@ Usage
     }
     \endverbatim
 
+    The box, its periodic directions and its plates are those of the case,
+    in constant/boxProperties (boxDomain).
+
     constant/particlesProperties:
     \verbatim
     rho         1165;               // particle density (kg/m^3)
-
-    L           (1e-3 1e-3 1e-3);   // box (m)
-    periodic    (x y);
-    walls
-    {
-        bottom  { face zMin; }
-        top     { face zMax; U (3 0 0); contact { mu 0.5; } }
-    }
-
     gravity     (0 0 0);            // m/s^2
 
     contactModel
@@ -74,6 +68,7 @@ Usage
         kn              1000;
         restitution     0.7;
         mu              0.5;
+        wallContact     { top { mu 0.3; } }     // optional, per wall
     }
 
     stepsPerContact 50;             // dt = t_c/50 (or deltaT 2e-8;)
@@ -86,9 +81,6 @@ Usage
     \table
         Property       | Description                        | Required | Default
         rho            | particle density (kg/m^3)          | yes |
-        L              | box size (m)                       | yes |
-        periodic       | periodic directions                | no  | ()
-        walls          | plates on the other faces          | no  | {}
         gravity        | body acceleration (m/s^2)          | no  | (0 0 0)
         contactModel   | the contact model and parameters   | yes |
         stepsPerContact| t_c/dt, >= 10                      | no  | 50
@@ -190,7 +182,7 @@ public:
             //- The physics: particles, walls, contact model, neighbours
             const dem::demSolver& solver() const { return solver_; }
 
-            const dem::demDomain& domain() const { return solver_.domain(); }
+            const boxDomain& domain() const { return solver_.domain(); }
 
             //- The particles (SoA arrays; the order changes at sorts,
             //  ids do not)

@@ -134,11 +134,15 @@ void Foam::dem::demSolver::checkExternal()
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::dem::demSolver::demSolver(const dictionary& dict)
+Foam::dem::demSolver::demSolver
+(
+    const dictionary& dict,
+    const boxDomain& box
+)
 :
     dict_(dict),
     rho_(inputChecks::getPositive(dict, "rho", "Particle density (kg/m^3)")),
-    domain_(new demDomain(dict)),
+    domain_(new boxDomain(box)),
     model_(contactModel::New(dict, *domain_)),
     gravity_(dict.getOrDefault<vector>("gravity", Zero)),
     cloud_(),
@@ -171,7 +175,7 @@ Foam::dem::demSolver::demSolver(const dictionary& dict)
 {
     forAll(domain_->walls(), wi)
     {
-        const demDomain::wall& w = domain_->walls()[wi];
+        const boxDomain::wall& w = domain_->walls()[wi];
         wallAxis_[wi] = w.axis();
         wallPos_[wi] = domain_->wallPosition(wi);
         wallSign_[wi] = w.inwardSign();
@@ -189,7 +193,7 @@ void Foam::dem::demSolver::checkWalls(const dictionary& fileDict) const
     {
         const vector& x = cloud_.x[i];
         const scalar r = cloud_.radius[i];
-        for (const demDomain::wall& w : domain_->walls())
+        for (const boxDomain::wall& w : domain_->walls())
         {
             const label a = w.axis();
             const scalar pos = (w.face % 2) ? L[a] : 0;
@@ -199,8 +203,8 @@ void Foam::dem::demSolver::checkWalls(const dictionary& fileDict) const
                 OStringStream os;
                 os  << "Particle " << cloud_.id[i] << " at " << x
                     << " (diameter " << 2*r << " m) overlaps wall " << w.name
-                    << " (" << demDomain::faceNames[w.face] << ", "
-                    << demDomain::directionNames[a] << " = " << pos
+                    << " (" << boxDomain::faceNames[w.face] << ", "
+                    << boxDomain::directionNames[a] << " = " << pos
                     << " m) by " << (r - gap)/(2*r) << " D at the start."
                     << nl << "    Allowed: at most 1e-3 D. Move the particle"
                     << " inside the box (its centre at least a radius from"
@@ -215,20 +219,9 @@ void Foam::dem::demSolver::checkWalls(const dictionary& fileDict) const
 void Foam::dem::demSolver::initialise()
 {
     // Wrap periodic positions into the box
-    const vector& L = domain_->L();
     for (vector& x : cloud_.x)
     {
-        for (direction d = 0; d < 3; ++d)
-        {
-            if (domain_->periodic(d))
-            {
-                x[d] -= L[d]*std::floor(x[d]/L[d]);
-                if (x[d] >= L[d])
-                {
-                    x[d] = 0;
-                }
-            }
-        }
+        domain_->wrap(x);
     }
 
     cloud_.setMasses(rho_);
@@ -279,8 +272,7 @@ void Foam::dem::demSolver::step(const scalar dt)
         s.wallHistory = wallHist.cdata();
     };
     setArrays();
-    s.L = L;
-    s.invL = domain_->periodicInvL();
+    s.image = domain_->image();
     s.nWalls = nWalls;
     s.wallAxis = wallAxis_.cdata();
     s.wallPos = wallPos_.cdata();
@@ -317,7 +309,7 @@ void Foam::dem::demSolver::step(const scalar dt)
             const scalar* __restrict__ invM = cloud_.invMass.cdata();
             const scalar* __restrict__ invI = cloud_.invInertia.cdata();
             const vector* __restrict__ x0 = list_->x0().cdata();
-            const vector invL = s.invL;
+            const boxDomain::periodicImage image = s.image;
 
             const vector* __restrict__ fExt = cloud_.fExt.cdata();
             const vector* __restrict__ tExt = cloud_.torqueExt.cdata();
@@ -357,9 +349,7 @@ void Foam::dem::demSolver::step(const scalar dt)
                 scalar ddx = xi.x() - x0[i].x();
                 scalar ddy = xi.y() - x0[i].y();
                 scalar ddz = xi.z() - x0[i].z();
-                ddx -= L.x()*std::rint(ddx*invL.x());
-                ddy -= L.y()*std::rint(ddy*invL.y());
-                ddz -= L.z()*std::rint(ddz*invL.z());
+                image(ddx, ddy, ddz);
                 dmax = std::max(dmax, ddx*ddx + ddy*ddy + ddz*ddz);
             }
             d2[t] = dmax;
@@ -498,8 +488,6 @@ void Foam::dem::demSolver::contacts
 ) const
 {
     const label n = cloud_.size();
-    const vector& L = domain_->L();
-    const vector invL = domain_->periodicInvL();
     const label* off = list_->offsets();
     const label* nbr = list_->nbr();
 
@@ -512,11 +500,7 @@ void Foam::dem::demSolver::contacts
         for (label k = off[i]; k < off[i + 1]; ++k)
         {
             const label j = nbr[k];
-            vector d(cloud_.x[i] - cloud_.x[j]);
-            for (direction c = 0; c < 3; ++c)
-            {
-                d[c] -= L[c]*std::rint(d[c]*invL[c]);
-            }
+            const vector d(domain_->minimumImage(cloud_.x[i] - cloud_.x[j]));
             if (magSqr(d) < sqr(cloud_.radius[i] + cloud_.radius[j]))
             {
                 pairs.append(labelPair(i, j));

@@ -36,7 +36,7 @@ SourceFiles
 #ifndef demSolver_H
 #define demSolver_H
 
-#include "demDomain.H"
+#include "boxDomain.H"
 #include "particleCloud.H"
 #include "neighbourList.H"
 #include "contactModel.H"
@@ -61,7 +61,7 @@ class demSolver
         const dictionary& dict_;
 
         scalar rho_;
-        autoPtr<demDomain> domain_;
+        autoPtr<boxDomain> domain_;
         autoPtr<contactModel> model_;
         vector gravity_;
         particleCloud cloud_;
@@ -117,8 +117,8 @@ public:
     // Constructors
 
         //- Read the parameters (not the particles) from the dictionary,
-        //  which must outlive the solver
-        explicit demSolver(const dictionary& dict);
+        //  which must outlive the solver, in the box
+        demSolver(const dictionary& dict, const boxDomain& box);
 
 
     // Member Functions
@@ -169,7 +169,7 @@ public:
 
             const dictionary& dict() const { return dict_; }
             scalar rho() const { return rho_; }
-            const demDomain& domain() const { return *domain_; }
+            const boxDomain& domain() const { return *domain_; }
             const contactModel& model() const { return *model_; }
             const particleCloud& cloud() const { return cloud_; }
             const neighbourList& neighbours() const { return *list_; }

@@ -74,7 +74,7 @@ void Foam::dem::liggghtsInput::write
 {
     typedef contactModels::linear linearModel;
     const linearModel& lin = dynamic_cast<const linearModel&>(solver_.model());
-    const demDomain& d = solver_.domain();
+    const boxDomain& d = solver_.domain();
     const particleCloud& c = solver_.cloud();
     const label nTypes = 1 + d.walls().size();
     const label n = c.size();
@@ -207,11 +207,11 @@ void Foam::dem::liggghtsInput::write
 
     forAll(d.walls(), wi)
     {
-        const demDomain::wall& w = d.walls()[wi];
+        const boxDomain::wall& w = d.walls()[wi];
         const label a = w.axis();
         os  << "fix wall_" << w.name.c_str() << " all wall/gran "
             << model.c_str() << " primitive type " << wi + 2 << " "
-            << demDomain::directionNames[a].c_str() << "plane "
+            << boxDomain::directionNames[a].c_str() << "plane "
             << d.wallPosition(wi);
         if (mag(w.U) > 0)
         {
@@ -230,7 +230,7 @@ void Foam::dem::liggghtsInput::write
                     k = q;
                 }
             }
-            os  << " shear " << demDomain::directionNames[k].c_str() << " "
+            os  << " shear " << boxDomain::directionNames[k].c_str() << " "
                 << w.U[k];
         }
         os  << (s.timing ? "" : " store_force yes") << " "
@@ -244,7 +244,7 @@ void Foam::dem::liggghtsInput::write
         os  << "compute cont all contact/atom" << nl
             << "compute csum all reduce sum c_cont" << nl;
         string columns;
-        for (const demDomain::wall& w : d.walls())
+        for (const boxDomain::wall& w : d.walls())
         {
             const word id("wall_" + w.name);
             os  << "compute f_" << w.name.c_str() << " all reduce sum f_force_"

@@ -135,12 +135,12 @@ const Foam::labelList& Foam::dem::neighbourList::threadStart() const
 void Foam::dem::neighbourList::build
 (
     particleCloud& cloud,
-    const demDomain& domain
+    const boxDomain& domain
 )
 {
     const label n = cloud.size();
     const vector& L = domain.L();
-    const vector invL = domain.periodicInvL();
+    const boxDomain::periodicImage image = domain.image();
 
     // Cells, the counting sort and the particle sort: one thread
     #pragma omp single
@@ -251,9 +251,7 @@ void Foam::dem::neighbourList::build
             scalar dx = x[i].x() - x[j].x();
             scalar dy = x[i].y() - x[j].y();
             scalar dz = x[i].z() - x[j].z();
-            dx -= L.x()*std::rint(dx*invL.x());
-            dy -= L.y()*std::rint(dy*invL.y());
-            dz -= L.z()*std::rint(dz*invL.z());
+            image(dx, dy, dz);
             const scalar rc = r[i] + r[j] + skin_;
             if (dx*dx + dy*dy + dz*dz < rc*rc)
             {
@@ -405,11 +403,10 @@ void Foam::dem::neighbourList::build
 Foam::scalar Foam::dem::neighbourList::maxDisplacementSqr
 (
     const particleCloud& cloud,
-    const demDomain& domain
+    const boxDomain& domain
 ) const
 {
-    const vector& L = domain.L();
-    const vector invL = domain.periodicInvL();
+    const boxDomain::periodicImage image = domain.image();
     const label n = cloud.size();
     const vector* __restrict__ x = cloud.x.cdata();
     const vector* __restrict__ x0 = x0_.cdata();
@@ -422,9 +419,7 @@ Foam::scalar Foam::dem::neighbourList::maxDisplacementSqr
         scalar dx = x[i].x() - x0[i].x();
         scalar dy = x[i].y() - x0[i].y();
         scalar dz = x[i].z() - x0[i].z();
-        dx -= L.x()*std::rint(dx*invL.x());
-        dy -= L.y()*std::rint(dy*invL.y());
-        dz -= L.z()*std::rint(dz*invL.z());
+        image(dx, dy, dz);
         d2max = std::max(d2max, dx*dx + dy*dy + dz*dz);
     }
     return d2max;

@@ -42,7 +42,7 @@ SourceFiles
 #define neighbourList_H
 
 #include "particleCloud.H"
-#include "demDomain.H"
+#include "boxDomain.H"
 #include "Istream.H"
 #include "Ostream.H"
 #include <vector>
@@ -138,14 +138,14 @@ public:
         //  Called by all threads of a parallel region it builds in
         //  parallel (orphaned work-sharing); outside one, serially. The
         //  result does not depend on the number of threads.
-        void build(particleCloud& cloud, const demDomain& domain);
+        void build(particleCloud& cloud, const boxDomain& domain);
 
         //- Largest displacement squared since the last build
         //  (minimum image in periodic directions)
         scalar maxDisplacementSqr
         (
             const particleCloud& cloud,
-            const demDomain& domain
+            const boxDomain& domain
         ) const;
 
         //- Reference positions of the last build

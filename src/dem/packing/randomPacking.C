@@ -31,7 +31,7 @@ inline double uniform01(std::mt19937_64& gen)
 
 Foam::dem::randomPacking::randomPacking
 (
-    const demDomain& domain,
+    const boxDomain& domain,
     const settings& s
 )
 :
@@ -66,7 +66,7 @@ Foam::scalar Foam::dem::randomPacking::overlapForces
 {
     const label n = cloud.size();
     const vector& L = domain_.L();
-    const vector invL = domain_.periodicInvL();
+    const boxDomain::periodicImage image = domain_.image();
     const vector* __restrict__ x = cloud.x.cdata();
     const scalar* __restrict__ r = cloud.radius.cdata();
     const label* __restrict__ off = list.offsets();
@@ -81,11 +81,7 @@ Foam::scalar Foam::dem::randomPacking::overlapForces
         for (label k = off[i]; k < off[i + 1]; ++k)
         {
             const label j = nbr[k];
-            vector d(x[i] - x[j]);
-            for (direction c = 0; c < 3; ++c)
-            {
-                d[c] -= L[c]*std::rint(d[c]*invL[c]);
-            }
+            const vector d(image(x[i] - x[j]));
             const scalar rs = r[i] + r[j];
             const scalar d2 = magSqr(d);
             if (d2 >= rs*rs)
@@ -101,7 +97,7 @@ Foam::scalar Foam::dem::randomPacking::overlapForces
             maxOv = max(maxOv, delta/(2*min(r[i], r[j])));
         }
 
-        for (const demDomain::wall& w : domain_.walls())
+        for (const boxDomain::wall& w : domain_.walls())
         {
             const label a = w.axis();
             const scalar pos = (w.face % 2) ? L[a] : 0;

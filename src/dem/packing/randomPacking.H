@@ -7,7 +7,7 @@ Class
 
 Description
     Random packing of polydisperse spheres (D uniform in [alpha Dmax, Dmax])
-    in the box of a demDomain (periodic directions and walls), at a requested
+    in the box of a boxDomain (periodic directions and walls), at a requested
     solid fraction phi, reproducible from a seed.
 
     Method: draw diameters until their volume is closest to phi V (so phi is
@@ -30,7 +30,7 @@ SourceFiles
 #define randomPacking_H
 
 #include "particleCloud.H"
-#include "demDomain.H"
+#include "boxDomain.H"
 
 namespace Foam
 {
@@ -72,7 +72,7 @@ public:
 
 private:
 
-    const demDomain& domain_;
+    const boxDomain& domain_;
     const settings s_;
 
     //- Largest overlap ratio and overlap forces for the current radii
@@ -96,7 +96,7 @@ private:
 
 public:
 
-    randomPacking(const demDomain& domain, const settings& s);
+    randomPacking(const boxDomain& domain, const settings& s);
 
     //- Mean volume of a sphere of the distribution
     static scalar meanVolume(const scalar Dmax, const scalar alpha);

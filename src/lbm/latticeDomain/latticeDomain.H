@@ -6,30 +6,11 @@ Class
     Foam::lbm::latticeDomain
 
 Description
-    The box of the fluid lattice: its size in cells, and what bounds each of
-    its six faces (xMin, xMax, yMin, yMax, zMin, zMax). A face is periodic
-    (both faces of a direction listed in 'periodic') or a named wall:
-    halfway bounce-back, moving tangentially with velocity U by Ladd's
-    moving-wall rule. The walls sit half a cell outside the outermost
-    nodes, so a box of length L holds L/dx nodes.
-
-Usage
-    \verbatim
-    L           (1e-3 1e-3 2e-3);   // box size (m)
-    periodic    (x y);              // periodic directions
-    walls
-    {
-        bottom
-        {
-            face    zMin;
-        }
-        top
-        {
-            face    zMax;
-            U       (0.05 0 0);     // m/s, tangential; default zero
-        }
-    }
-    \endverbatim
+    The case's box (boxDomain: size, periodic directions, walls) on the
+    fluid lattice: its size in cells of dx. A wall is a halfway
+    bounce-back, moving tangentially with velocity U by Ladd's moving-wall
+    rule; walls sit half a cell outside the outermost nodes, so a box of
+    length L holds L/dx nodes, and L must be a whole number of cells.
 
 SourceFiles
     latticeDomain.C
@@ -39,11 +20,8 @@ SourceFiles
 #ifndef latticeDomain_H
 #define latticeDomain_H
 
-#include "dictionary.H"
-#include "vector.H"
+#include "boxDomain.H"
 #include "labelVector.H"
-#include "FixedList.H"
-#include "DynamicList.H"
 
 namespace Foam
 {
@@ -58,52 +36,29 @@ class latticeDomain
 {
 public:
 
-    //- A wall on one face of the box
-    struct wall
-    {
-        word name;
-        label face;     //!< 0..5 = xMin, xMax, yMin, yMax, zMin, zMax
-        vector U;       //!< velocity (m/s), tangential
-    };
-
-    //- Face names, in face order
-    static const wordList faceNames;
-
-    //- Direction names
-    static const wordList directionNames;
+    typedef boxDomain::wall wall;
 
 
 private:
 
     // Private Data
 
+        //- The box (SI, or cell units if made from cell counts)
+        boxDomain box_;
+
         //- Cells in each direction
         labelVector n_;
-
-        //- Periodic directions
-        FixedList<bool, 3> periodic_;
-
-        //- The walls
-        List<wall> walls_;
-
-        //- Wall index of each face, -1 if periodic
-        FixedList<label, 6> faceWall_;
-
-
-    // Private Member Functions
-
-        //- Check every face is periodic or a wall, and set faceWall_
-        void setFaces(const dictionary* dictPtr);
 
 
 public:
 
     // Constructors
 
-        //- From the fluid dictionary and the cell size (m)
-        latticeDomain(const dictionary& dict, const scalar dx);
+        //- The box on cells of dx (m); refused unless L is a whole number
+        //  of cells
+        latticeDomain(const boxDomain& box, const scalar dx);
 
-        //- Programmatic (benchmarks, tests)
+        //- From cell counts (benchmarks, tests): the box in cell units
         latticeDomain
         (
             const labelVector& n,
@@ -114,9 +69,10 @@ public:
 
     // Member Functions
 
+        const boxDomain& box() const { return box_; }
         const labelVector& n() const { return n_; }
-        const FixedList<bool, 3>& periodic() const { return periodic_; }
-        const List<wall>& walls() const { return walls_; }
+        const FixedList<bool, 3>& periodic() const { return box_.periodic(); }
+        const List<wall>& walls() const { return box_.walls(); }
 
         //- Interior cell count
         scalar nCells() const
@@ -127,14 +83,14 @@ public:
         //- Wall index of a face (-1: periodic)
         label faceWall(const label face) const
         {
-            return faceWall_[face];
+            return box_.faceWall(face);
         }
 
         //- Index of a wall by name (-1 if none)
-        label findWall(const word& name) const;
+        label findWall(const word& name) const { return box_.findWall(name); }
 
         //- Fastest wall speed (m/s)
-        scalar maxWallSpeed() const;
+        scalar maxWallSpeed() const { return box_.maxWallSpeed(); }
 
         //- Smallest wall-to-wall distance in cells (0 if no opposite walls)
         label minWallGap() const;

@@ -187,7 +187,7 @@ void Foam::lbmFluid::initialiseCouette()
 
     Info<< "    initial state: rest density, linear (Couette) velocity from "
         << U0 << " to " << U1 << " m/s across "
-        << lbm::latticeDomain::directionNames[dir] << nl;
+        << boxDomain::directionNames[dir] << nl;
 }
 
 
@@ -227,7 +227,10 @@ Foam::lbmFluid::lbmFluid
         dict_, "dx", "The lattice cell size (m)"
     );
 
-    domain_.reset(new lbm::latticeDomain(dict_, dx));
+    domain_.reset
+    (
+        new lbm::latticeDomain(boxDomain::read(runTime, &dict_), dx)
+    );
     units_.reset(new lbm::latticeUnits(dict_, domain_->maxWallSpeed()));
 
     lbm::stabilityGuard::check(*units_, referenceSpeed(), dict_);

@@ -26,6 +26,10 @@ Description
     ParaView series file.
 
 Usage
+    The box, its periodic faces and its walls are those of the case, in
+    constant/boxProperties (boxDomain); its lengths must be whole numbers
+    of cells.
+
     constant/fluidProperties:
     \verbatim
     lattice     D3Q15;          // D3Q15 | D3Q19
@@ -36,14 +40,6 @@ Usage
     rho         1165;           // density (kg/m^3)
     mu          0.0206;         // dynamic viscosity (Pa s), or nu (m^2/s)
     tau         0.8;            // or Ma 0.05; or deltaT 1e-6; (s)
-
-    L           (6.4e-4 6.4e-4 1.28e-3);    // box (m)
-    periodic    (x y);
-    walls
-    {
-        bottom  { face zMin; }
-        top     { face zMax; U (0.05 0 0); }
-    }
 
     acceleration    (0 0 0);    // body force per unit mass (m/s^2)
     initialFlow     uniform;    // uniform (initialU) or couette
@@ -68,9 +64,6 @@ Usage
         rho        | density (kg/m^3)                    | yes |
         nu or mu   | kinematic (m^2/s) or dynamic (Pa s) viscosity | yes |
         tau, Ma or deltaT | fixes the time step          | yes |
-        L          | box size (m), whole cells           | yes |
-        periodic   | periodic directions                 | no  | ()
-        walls      | named walls on the other faces      | no  | {}
         acceleration | uniform body force (m/s^2)        | no  | (0 0 0)
         initialFlow| uniform, or couette: linear between the
                      walls of the gap                    | no  | uniform

@@ -31,7 +31,8 @@ inline dictionary dictFrom
     return dict;
 }
 
-//- A solver and the dictionary it reads (which must outlive it)
+//- A solver and the dictionary it reads (which must outlive it); the
+//  text holds the box entries too (L, periodic, walls)
 struct system
 {
     dictionary dict;
@@ -40,7 +41,7 @@ struct system
     explicit system(const std::string& text)
     :
         dict(dictFrom(text)),
-        solver(new dem::demSolver(dict))
+        solver(new dem::demSolver(dict, boxDomain(dict)))
     {}
 
     dem::demSolver& operator()() { return *solver; }

@@ -98,7 +98,7 @@ TEST(BadInput, RestitutionOutsideZeroOne)
     // Per-wall override checked too
     expectRefusal
     (
-        [] { demTest::system s(box.substr(0, box.find("top")) + "top { face zMax; contact { restitution 2; } } }" + " contactModel { " + good + " }"); },
+        [] { demTest::system s(box + " contactModel { " + good + " wallContact { top { restitution 2; } } }"); },
         "restitution", "particlesProperties"
     );
 }
@@ -157,13 +157,29 @@ TEST(BadInput, ParticleOverlappingWallAtStart)
 }
 
 
+TEST(BadInput, WallContactOfNoWall)
+{
+    // Overrides for a wall the box does not have are refused, with the walls
+    expectRefusal
+    (
+        [] { demTest::system s(box + " contactModel { " + good + " wallContact { lid { mu 0.2; } } }"); },
+        "lid", "particlesProperties"
+    );
+    expectRefusal
+    (
+        [] { demTest::system s(box + " contactModel { " + good + " wallContact { lid { mu 0.2; } } }"); },
+        "(bottom top)", "particlesProperties"
+    );
+}
+
+
 TEST(TimeStep, FromStiffestContactAndRefusedAboveTenth)
 {
     // A stiffer wall sets the step
     demTest::system sys
     (
-        box.substr(0, box.find("top")) + "top { face zMax; contact { kn 20000; } } }"
-      + " contactModel { " + good + " } stepsPerContact 40;"
+        box + " contactModel { " + good + " wallContact { top { kn 20000; } } }"
+      + " stepsPerContact 40;"
     );
     dem::particleCloud& c = sys.cloud();
     c.setSize(2);

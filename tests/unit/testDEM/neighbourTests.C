@@ -53,7 +53,12 @@ label bruteForceContacts(const dem::demSolver& s)
 {
     const dem::particleCloud& c = s.cloud();
     const vector& L = s.domain().L();
-    const vector invL = s.domain().periodicInvL();
+    // (written out here, independent of the box's own rule)
+    vector invL(Zero);
+    for (direction k = 0; k < 3; ++k)
+    {
+        invL[k] = s.domain().periodic(k) ? 1/L[k] : 0;
+    }
     label n = 0;
     for (label i = 0; i < c.size(); ++i)
     {

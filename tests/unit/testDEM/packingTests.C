@@ -14,9 +14,9 @@ namespace
 
 const double Dmax = 1e-4;
 
-dem::demDomain shearDomain(const double Lxy, const double Lz)
+boxDomain shearDomain(const double Lxy, const double Lz)
 {
-    List<dem::demDomain::wall> walls(2);
+    List<boxDomain::wall> walls(2);
     walls[0].name = "bottom";
     walls[0].face = 4;
     walls[0].U = Zero;
@@ -24,12 +24,12 @@ dem::demDomain shearDomain(const double Lxy, const double Lz)
     walls[1].face = 5;
     walls[1].U = Zero;
     FixedList<bool, 3> periodic({true, true, false});
-    return dem::demDomain(vector(Lxy, Lxy, Lz), periodic, walls);
+    return boxDomain(vector(Lxy, Lxy, Lz), periodic, walls);
 }
 
 
 // Largest overlap/D over all pairs and walls, by brute force
-double worstOverlap(const dem::particleCloud& c, const dem::demDomain& d)
+double worstOverlap(const dem::particleCloud& c, const boxDomain& d)
 {
     const vector& L = d.L();
     double worst = 0;
@@ -55,7 +55,7 @@ double worstOverlap(const dem::particleCloud& c, const dem::demDomain& d)
 
 TEST(Packing, ReachesPhiWithoutOverlapReproducibly)
 {
-    const dem::demDomain d(shearDomain(8*Dmax, 10*Dmax));
+    const boxDomain d(shearDomain(8*Dmax, 10*Dmax));
     const double Vmax = constant::mathematical::pi/6*pow3(Dmax);
 
     for (const double phi : {0.3, 0.55, 0.60})
@@ -108,7 +108,7 @@ TEST(Packing, ReachesPhiWithoutOverlapReproducibly)
 
 TEST(Packing, RefusesUnreachablePhi)
 {
-    const dem::demDomain d(shearDomain(6*Dmax, 6*Dmax));
+    const boxDomain d(shearDomain(6*Dmax, 6*Dmax));
     dem::randomPacking::settings s;
     s.Dmax = Dmax;
     s.phi = 0.68;

@@ -134,7 +134,7 @@ public:
 
     // Constructors
 
-        ContactModel(const dictionary& dict, const demDomain& domain);
+        ContactModel(const dictionary& dict, const boxDomain& domain);
 
 
     //- Destructor
@@ -188,7 +188,7 @@ template<class Law>
 ContactModel<Law>::ContactModel
 (
     const dictionary& dict,
-    const demDomain& domain
+    const boxDomain& domain
 )
 :
     contactModel(dict, domain),
@@ -205,7 +205,7 @@ ContactModel<Law>::ContactModel
 {
     forAll(wall_, wi)
     {
-        wall_[wi] = law_.read(dict, &domain.walls()[wi].contact);
+        wall_[wi] = law_.read(dict, wallContactDict(dict, domain, wi));
         wallNames_[wi] = domain.walls()[wi].name;
         rolling_ = rolling_ || wall_[wi].muRoll > 0;
     }
@@ -319,8 +319,7 @@ void ContactModel<Law>::kernel(contactData& s, const int t) const
     const label* __restrict__ off = s.offsets;
     const label* __restrict__ nbr = s.nbr;
     vector* __restrict__ hist = s.history;
-    const vector L = s.L;
-    const vector invL = s.invL;
+    const boxDomain::periodicImage image = s.image;
     const scalar dt = s.dt;
     const bool update = s.updateHistory;
     const label nWalls = s.nWalls;
@@ -355,9 +354,7 @@ void ContactModel<Law>::kernel(contactData& s, const int t) const
             scalar dx = xi.x() - x[j].x();
             scalar dy = xi.y() - x[j].y();
             scalar dz = xi.z() - x[j].z();
-            dx -= L.x()*std::rint(dx*invL.x());
-            dy -= L.y()*std::rint(dy*invL.y());
-            dz -= L.z()*std::rint(dz*invL.z());
+            image(dx, dy, dz);
             const scalar r2 = dx*dx + dy*dy + dz*dz;
             const scalar rj = r[j];
             const scalar rs = ri + rj;

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "contactModel.H"
+#include "inputChecks.H"
 #include "mathematicalConstants.H"
 #include <omp.h>
 
@@ -24,7 +25,7 @@ namespace dem
 Foam::dem::contactModel::contactModel
 (
     const dictionary& dict,
-    const demDomain&
+    const boxDomain&
 )
 :
     dict_(dict),
@@ -37,7 +38,7 @@ Foam::dem::contactModel::contactModel
 Foam::autoPtr<Foam::dem::contactModel> Foam::dem::contactModel::New
 (
     const dictionary& particlesDict,
-    const demDomain& domain
+    const boxDomain& domain
 )
 {
     if (!particlesDict.isDict("contactModel"))
@@ -111,6 +112,40 @@ const Foam::dictionary& Foam::dem::parameterDict
         return *wallDict;
     }
     return modelDict;
+}
+
+
+const Foam::dictionary* Foam::dem::wallContactDict
+(
+    const dictionary& modelDict,
+    const boxDomain& domain,
+    const label wallI
+)
+{
+    const dictionary* wc = modelDict.findDict("wallContact", keyType::LITERAL);
+    if (!wc)
+    {
+        return nullptr;
+    }
+    wordList names(domain.walls().size());
+    forAll(names, wi)
+    {
+        names[wi] = domain.walls()[wi].name;
+    }
+    for (const entry& e : *wc)
+    {
+        if (!e.isDict() || !names.found(e.keyword()))
+        {
+            inputChecks::fatal
+            (
+                *wc, e.keyword(),
+                "'" + e.keyword() + "' in wallContact is not a wall of the"
+                " box with its contact parameters { ... }.\n    Walls: "
+              + inputChecks::listText(names)
+            );
+        }
+    }
+    return wc->findDict(domain.walls()[wallI].name, keyType::LITERAL);
 }
 
 

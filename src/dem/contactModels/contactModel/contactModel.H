@@ -32,8 +32,21 @@ Usage
     }
     \endverbatim
 
-    Walls use the same parameters unless their 'contact' sub-dictionary
-    overrides some of them.
+    Walls (constant/boxProperties) use the same parameters unless the
+    model's 'wallContact' sub-dictionary overrides some of them for a wall:
+    \verbatim
+    contactModel
+    {
+        type            linear;
+        kn              1000;
+        restitution     0.7;
+        mu              0.5;
+        wallContact
+        {
+            top         { mu 0.3; }     // by wall name
+        }
+    }
+    \endverbatim
 
 SourceFiles
     contactModel.C
@@ -46,7 +59,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
-#include "demDomain.H"
+#include "boxDomain.H"
 #include "vector.H"
 #include "labelList.H"
 
@@ -79,9 +92,8 @@ struct contactData
     vector* history = nullptr;
     const labelList* threadStart = nullptr;
 
-    // Periodic box: d -= L rint(d invL), invL = 0 across walls
-    vector L = Zero;
-    vector invL = Zero;
+    // The box's minimum-image rule
+    boxDomain::periodicImage image{Zero, Zero};
 
     // Walls: axis, position, inward sign, velocity, history per particle
     label nWalls = 0;
@@ -133,14 +145,14 @@ public:
             autoPtr,
             contactModel,
             dictionary,
-            (const dictionary& dict, const demDomain& domain),
+            (const dictionary& dict, const boxDomain& domain),
             (dict, domain)
         );
 
 
     // Constructors
 
-        contactModel(const dictionary& dict, const demDomain& domain);
+        contactModel(const dictionary& dict, const boxDomain& domain);
 
 
     //- Select from the contactModel sub-dictionary of the particle
@@ -148,7 +160,7 @@ public:
     static autoPtr<contactModel> New
     (
         const dictionary& particlesDict,
-        const demDomain& domain
+        const boxDomain& domain
     );
 
 
@@ -222,6 +234,15 @@ const dictionary& parameterDict
     const dictionary& modelDict,
     const dictionary* wallDict,
     const word& key
+);
+
+//- The contact overrides of wall wallI in modelDict's 'wallContact'
+//  (nullptr if none); unknown wall names there are refused
+const dictionary* wallContactDict
+(
+    const dictionary& modelDict,
+    const boxDomain& domain,
+    const label wallI
 );
 
 //- Damping ratio from a restitution coefficient (linear spring-dashpot)

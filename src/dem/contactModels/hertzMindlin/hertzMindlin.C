@@ -121,7 +121,7 @@ void Foam::dem::contactLaws::hertzian::print
 Foam::dem::contactModels::hertzMindlin::hertzMindlin
 (
     const dictionary& dict,
-    const demDomain& domain
+    const boxDomain& domain
 )
 :
     ContactModel<contactLaws::hertzian>(dict, domain)

@@ -142,7 +142,7 @@ public:
     //- Runtime type information
     TypeName("hertzMindlin");
 
-    hertzMindlin(const dictionary& dict, const demDomain& domain);
+    hertzMindlin(const dictionary& dict, const boxDomain& domain);
 
     virtual ~hertzMindlin() = default;
 };

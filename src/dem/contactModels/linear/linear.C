@@ -179,7 +179,7 @@ void Foam::dem::contactLaws::linearSpringDashpot::print
 Foam::dem::contactModels::linear::linear
 (
     const dictionary& dict,
-    const demDomain& domain
+    const boxDomain& domain
 )
 :
     ContactModel<contactLaws::linearSpringDashpot>(dict, domain)

@@ -142,7 +142,7 @@ public:
     //- Runtime type information
     TypeName("linear");
 
-    linear(const dictionary& dict, const demDomain& domain);
+    linear(const dictionary& dict, const boxDomain& domain);
 
     virtual ~linear() = default;
 };

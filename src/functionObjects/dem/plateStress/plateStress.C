@@ -23,7 +23,7 @@ namespace functionObjects
 
 void Foam::functionObjects::plateStress::writeFileHeader(Ostream& os) const
 {
-    const dem::demDomain& d = particles().domain();
+    const boxDomain& d = particles().domain();
     writeHeader(os, "Contact stress on the walls of module " + moduleName_ + " (Pa)");
     writeHeader
     (
@@ -66,7 +66,7 @@ bool Foam::functionObjects::plateStress::read(const dictionary& dict)
 {
     demFunctionObject::read(dict);
 
-    const dem::demDomain& d = particles().domain();
+    const boxDomain& d = particles().domain();
     if (dict.found("walls"))
     {
         const wordList names(dict.get<wordList>("walls"));
@@ -100,13 +100,13 @@ bool Foam::functionObjects::plateStress::read(const dictionary& dict)
 Foam::scalarList Foam::functionObjects::plateStress::sample() const
 {
     const demParticles& p = particles();
-    const dem::demDomain& d = p.domain();
+    const boxDomain& d = p.domain();
 
     scalarList values(4*walls_.size());
     forAll(walls_, i)
     {
         const label wi = walls_[i];
-        const dem::demDomain::wall& w = d.walls()[wi];
+        const boxDomain::wall& w = d.walls()[wi];
 
         // Outward normal of the particle region at the wall
         vector n(Zero);
@@ -126,7 +126,7 @@ Foam::scalarList Foam::functionObjects::plateStress::sample() const
 
 bool Foam::functionObjects::plateStress::write()
 {
-    const dem::demDomain& d = particles().domain();
+    const boxDomain& d = particles().domain();
     wordList names;
     for (const label wi : walls_)
     {
