@@ -176,17 +176,14 @@ Foam::lbmDemCoupling::lbmDemCoupling
     (
         dict_, "weighting", {"NobleTorczynski", "fraction"}, "NobleTorczynski"
     );
-    imprint_.reset
+    imprint_ = coupling::particleImprint::New
     (
-        new coupling::particleImprint
-        (
-            fluid_.solver(),
-            *fraction_,
-            weightingName == "fraction"
-          ? coupling::particleImprint::weighting::fraction
-          : coupling::particleImprint::weighting::NobleTorczynski,
-            tau
-        )
+        fluid_.solver(),
+        *fraction_,
+        weightingName == "fraction"
+      ? coupling::particleImprint::weighting::fraction
+      : coupling::particleImprint::weighting::NobleTorczynski,
+        tau
     );
 
     lubrication_ = coupling::lubricationModel::New
@@ -327,6 +324,19 @@ void Foam::lbmDemCoupling::evolve()
     seconds_[2] += t3 - t2 + sweepForces;
     seconds_[3] += t4 - t3;
     ++reportSteps_;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::lbmDemCoupling::solidFraction() const
+{
+    tmp<scalarField> tgamma(new scalarField);
+    scalarField& gamma = tgamma.ref();
+    imprint_->coveredFractions(gamma);
+    for (scalar& g : gamma)
+    {
+        g = min(g, scalar(1));
+    }
+    return tgamma;
 }
 
 

@@ -176,7 +176,15 @@ public:
 
             const lbmFluid& fluid() const { return fluid_; }
             const demParticles& particles() const { return particles_; }
-            const coupling::particleImprint& imprint() const { return *imprint_; }
+            //- The covered fraction of each fluid cell in the last step,
+            //  min(1, sum over the spheres), lattice cells x fastest, then
+            //  y, then z (the order of lbmFluid::fields)
+            tmp<scalarField> solidFraction() const;
+
+            //- Cells with solid, and their covered volume (cells), in the
+            //  last step
+            label nCoveredCells() const { return imprint_->nCovered(); }
+            scalar solidVolume() const { return imprint_->solidVolume(); }
 
             //- Hydrodynamic force and torque on each particle (N, N m) in
             //  the last step, in the particle order of that step

@@ -12,8 +12,8 @@ Description
     both reads and writes of an odd step go through the same 15 (19)
     pointers, so each cache line is read and written by the same thread:
     no second lattice, no write-allocate traffic. Boundaries are handled
-    outside the kernel on the ghost layer (see LbmSolver::fillGhosts and
-    fixGhosts), which keeps this loop free of branches.
+    outside the kernel on the ghost layer (LbmSolver::boundaries, before
+    and after each step), which keeps this loop free of branches.
 
     Populations are stored shifted by their weights (f_i - w_i rho0,
     rho0 = 1), which keeps single precision accurate at small Mach number.
@@ -51,6 +51,8 @@ Description
 #define streamCollideAA_H
 
 #include "latticeDescriptor.H"
+#include "kernelTypes.H"
+#include "solidPlaneSource.H"
 #include "planeRanges.H"
 #include <cstddef>
 #include <omp.h>
@@ -59,88 +61,6 @@ namespace Foam
 {
 namespace lbm
 {
-
-//- Padded grid geometry shared by kernels and boundary passes
-struct latticeGrid
-{
-    //- Interior cells
-    int nx, ny, nz;
-
-    //- Padded row length, rows per plane (ny + 2), planes (nz + 2)
-    std::ptrdiff_t sx, sy, sz;
-
-    //- Offset of x = 0 in a row (keeps rows aligned)
-    std::ptrdiff_t xo;
-
-    //- Values per direction block (padded cells, rounded up)
-    std::ptrdiff_t blockSize;
-
-    //- Index of (x, y, z); ghosts at -1 and n
-    std::ptrdiff_t index(const int x, const int y, const int z) const
-    {
-        return xo + x + sx*((y + 1) + sy*std::ptrdiff_t(z + 1));
-    }
-
-    //- Index shift of a lattice velocity
-    std::ptrdiff_t shift(const int cx, const int cy, const int cz) const
-    {
-        return cx + sx*(cy + sy*std::ptrdiff_t(cz));
-    }
-
-    //- Interior cell count
-    double nCells() const
-    {
-        return double(nx)*ny*nz;
-    }
-};
-
-
-//- Relaxation rates of the two-relaxation-time collision
-template<class Real>
-struct relaxationRates
-{
-    Real omegaPlus;
-    Real omegaMinus;
-};
-
-
-//- Per-cell solid coverage (partially saturated cells) from a cell on:
-//  the lattice's origin (padded indices), a plane's or a row's first cell
-template<class Real>
-struct solidFields
-{
-    //- Weighting B of the solid fraction, 0 in fluid cells
-    const Real* B;
-
-    //- Solid velocity components
-    const Real* u[3];
-
-    //- Force of the fluid on the solid in each covered cell (output)
-    Real* force[3];
-
-    //- The same fields from the cell o further on
-    solidFields at(const std::ptrdiff_t o) const
-    {
-        return
-        {
-            B + o,
-            {u[0] + o, u[1] + o, u[2] + o},
-            {force[0] + o, force[1] + o, force[2] + o}
-        };
-    }
-};
-
-
-//- Watched quantities of one step
-struct kernelStats
-{
-    long step = -1;         //!< step they were measured at (-1: never)
-    double mass = 0;
-    double rhoMin = 0;
-    double rhoMax = 0;
-    double u2Max = 0;
-};
-
 
 //- c_i . a
 template<class L, class Real>
@@ -381,30 +301,6 @@ inline __attribute__((always_inline)) void collideRow
 }
 
 
-//- Supplier of the solid fields plane by plane, for a kernel that sweeps
-//  the lattice by planes: the fields of a plane are made just before its
-//  sweep and its forces taken just after, by the same thread, while they
-//  are in its cache
-class solidPlaneSource
-{
-public:
-
-    virtual ~solidPlaneSource() = default;
-
-    //- Before the calling thread sweeps plane z: the solid fields of that
-    //  plane in a buffer of the calling thread, 7 arrays of nx ny values
-    //  of the solver's precision indexed x + nx y: B, u_x, u_y, u_z, and
-    //  the force on the solid (x, y, z) that the kernel writes where B > 0;
-    //  and solidRows[y], nonzero for the rows with solid (only those rows'
-    //  fields are read and their forces written)
-    virtual void* beginPlane(const int z, const char*& solidRows) = 0;
-
-    //- After the calling thread has swept plane z: the forces are in the
-    //  buffer that beginPlane returned
-    virtual void endPlane(const int z) = 0;
-};
-
-
 //- Direction pointers of the row (y, z), shifted by c_i in odd steps
 template<class L, bool Odd, class Real>
 inline void rowPointers
@@ -554,7 +450,7 @@ void streamCollideAAPlanes
     const relaxationRates<Real> rates,
     const Real F[3],
     kernelStats& stats,
-    solidPlaneSource& source,
+    solidPlaneSource<Real>& source,
     double* planeMass
 )
 {
@@ -577,7 +473,7 @@ void streamCollideAAPlanes
         for (int z = planes.next(t); z >= 0; z = planes.next(t))
         {
             const char* solidRows = nullptr;
-            Real* b = static_cast<Real*>(source.beginPlane(z, solidRows));
+            Real* b = source.beginPlane(z, solidRows);
             const solidFields<Real> plane
             {
                 b, {b + nxy, b + 2*nxy, b + 3*nxy},

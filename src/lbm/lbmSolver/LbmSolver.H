@@ -18,10 +18,14 @@ Description
       into the force on each wall.
     After an even (local) step the post-collision populations that leave
     through the boundary are written into the ghosts that the next odd
-    step reads (fillGhosts); after an odd step the populations written
-    into ghosts are brought back (fixGhosts). Each boundary population is
-    touched once per step, so the wall force of every step is known when
-    the step ends.
+    step reads (boundaries<true>, "fill"); after an odd step the
+    populations written into ghosts are brought back (boundaries<false>,
+    "fix"). Each boundary population is touched once per step, so the wall
+    force of every step is known when the step ends.
+
+    With a particle coupling the solver is also the coupling's
+    solidExchange<Real>: the partially saturated cells' fields and forces
+    in its own precision.
 
 SourceFiles
     LbmSolver.C
@@ -32,6 +36,7 @@ SourceFiles
 #define lbm_LbmSolver_H
 
 #include "lbmSolver.H"
+#include "streamCollideAA.H"
 #include "alignedArray.H"
 #include <vector>
 
@@ -47,7 +52,8 @@ namespace lbm
 template<class L, class Real>
 class LbmSolver
 :
-    public lbmSolver
+    public lbmSolver,
+    public solidExchange<Real>
 {
     // Private Data
 
@@ -70,7 +76,7 @@ class LbmSolver
 
         //- Supplier of the solid fields plane by plane (instead of solid_
         //  and solidForce_), if set
-        solidPlaneSource* solidPlanes_ = nullptr;
+        solidPlaneSource<Real>* solidPlanes_ = nullptr;
 
         //- Each plane's mass in a sweep by planes (summed in plane order)
         std::vector<double> planeMass_;
@@ -186,10 +192,10 @@ public:
 
         virtual void enableSolid();
         virtual bool solidEnabled() const { return solid_.size() > 0; }
-        virtual void* solidData() { return solid_.data(); }
+        virtual Real* solidFieldData() { return solid_.data(); }
+        virtual Real* solidForceData() { return solidForce_.data(); }
         virtual char* solidRows() { return solidRows_.data(); }
-        virtual const void* solidForceData() const { return solidForce_.data(); }
-        virtual void setSolidPlanes(solidPlaneSource* source)
+        virtual void setSolidPlanes(solidPlaneSource<Real>* source)
         {
             solidPlanes_ = source;
         }

@@ -22,7 +22,8 @@ SourceFiles
 #define lbm_lbmSolver_H
 
 #include "latticeDomain.H"
-#include "streamCollideAA.H"
+#include "kernelTypes.H"
+#include "solidExchange.H"
 #include "scalarField.H"
 #include "vectorField.H"
 #include "runTimeSelectionTables.H"
@@ -179,26 +180,14 @@ public:
 
             virtual bool solidEnabled() const = 0;
 
-            //- The solid fields, in the solver precision (Real = float for
-            //  single, double): 4 blocks of grid().blockSize values, B then
-            //  the solid velocity u_x, u_y, u_z (lattice units), indexed by
-            //  grid().index(x, y, z); all zero after enableSolid()
-            virtual void* solidData() = 0;
-
-            //- Per row (y + ny z), whether it has solid: rows flagged 0
-            //  take the plain collision, their solid fields unread; all
-            //  flagged 1 after enableSolid()
-            virtual char* solidRows() = 0;
-
-            //- Force of the fluid on the solid in each covered cell during
-            //  the last step: 3 blocks (x, y, z), valid where B > 0 in the
-            //  rows flagged with solid
-            virtual const void* solidForceData() const = 0;
-
-            //- Take the solid fields plane by plane from source, during
-            //  the kernel's sweep, instead of from solidData() (nullptr:
-            //  from solidData() again); the source must outlive its use
-            virtual void setSolidPlanes(solidPlaneSource* source) = 0;
+            //- The solid fields and forces of the solver if it runs in
+            //  precision Real (float: single, double), else nullptr: the
+            //  coupling asks for its precision's exchange by type
+            template<class Real>
+            solidExchange<Real>* solidExchangeOf()
+            {
+                return dynamic_cast<solidExchange<Real>*>(this);
+            }
 
             //- The padded grid of the populations and the solid fields
             virtual const latticeGrid& grid() const = 0;

@@ -2,7 +2,7 @@
   lbmDemFoam: the partially saturated cells imprint of spheres
 \*---------------------------------------------------------------------------*/
 
-#include "particleImprint.H"
+#include "ParticleImprint.H"
 #include "LbmSolver.H"
 #include "dictionary.H"
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 using namespace Foam;
 using namespace Foam::lbm;
 using Foam::coupling::particleImprint;
+using Foam::coupling::ParticleImprint;
 using Foam::coupling::solidFractionModel;
 
 namespace
@@ -62,7 +63,7 @@ struct imprintCase
     latticeDomain domain;
     LbmSolver<D3Q15, double> solver;
     autoPtr<solidFractionModel> fraction;
-    particleImprint imprint;
+    ParticleImprint<double> imprint;
 
     imprintCase(const label n, const word& method, const scalar tau = 0.8)
     :
@@ -80,7 +81,7 @@ struct imprintCase
         for (int y = 0; y < g.ny; ++y)
         for (int x = 0; x < g.nx; ++x)
         {
-            sum += imprint.gammaSum(g.index(x, y, z));
+            sum += imprint.coveredFraction(x, y, z);
         }
         return sum;
     }
@@ -132,7 +133,7 @@ TEST(imprint, sphereVolumeByMethod)
                 near2 += e > 0.5 ? sqr(e - 0.5) : 0;
                 far2 += sqr(e + 0.5);
             }
-            const double G = t.imprint.gammaSum(g.index(x, y, z));
+            const double G = t.imprint.coveredFraction(x, y, z);
             if (far2 <= R*R)
             {
                 ASSERT_EQ(G, 1.0) << m.first << " inside cell " << x << ' ' << y << ' ' << z;
@@ -171,8 +172,7 @@ TEST(imprint, cellFractionsAgainstExact)
             for (int y = 0; y < g.ny; ++y)
             for (int x = 0; x < g.nx; ++x)
             {
-                const std::ptrdiff_t idx = g.index(x, y, z);
-                maxDiff = max(maxDiff, mag(t.imprint.gammaSum(idx) - ex.imprint.gammaSum(idx)));
+                maxDiff = max(maxDiff, mag(t.imprint.coveredFraction(x, y, z) - ex.imprint.coveredFraction(x, y, z)));
             }
             EXPECT_LT(maxDiff, m.second) << m.first << " centre " << c.x() << " " << c.y() << " " << c.z();
         }
@@ -204,14 +204,14 @@ TEST(imprint, solidVelocity)
 
     const latticeGrid& g = t.solver.grid();
     const std::ptrdiff_t bs = g.blockSize;
-    const double* s = static_cast<const double*>(t.solver.solidData());
+    const double* s = t.solver.solidFieldData();
     label nInside = 0;
     for (int z = 0; z < g.nz; ++z)
     for (int y = 0; y < g.ny; ++y)
     for (int x = 0; x < g.nx; ++x)
     {
         const std::ptrdiff_t idx = g.index(x, y, z);
-        if (t.imprint.gammaSum(idx) != 1.0)
+        if (t.imprint.coveredFraction(x, y, z) != 1.0)
         {
             continue;
         }
@@ -254,7 +254,7 @@ TEST(imprint, sharedCellsAndForces)
     const vector f(0.3, -0.2, 0.1);
     const latticeGrid& g = both.solver.grid();
     const std::ptrdiff_t bs = g.blockSize;
-    double* F = static_cast<double*>(const_cast<void*>(both.solver.solidForceData()));
+    double* F = both.solver.solidForceData();
     double covered = 0;
     for (int z = 0; z < g.nz; ++z)
     for (int y = 0; y < g.ny; ++y)
@@ -265,7 +265,7 @@ TEST(imprint, sharedCellsAndForces)
         {
             F[d*bs + idx] = f[d];
         }
-        covered += both.imprint.gammaSum(idx) > 0;
+        covered += both.imprint.coveredFraction(xi, y, z) > 0;
     }
 
     vectorField force, torque;
@@ -282,7 +282,7 @@ TEST(imprint, sharedCellsAndForces)
     // Alone, a sphere gets the whole force of each of its cells, and the
     // torque of those forces about its centre
     vectorField fa, ta;
-    double* Fa = static_cast<double*>(const_cast<void*>(a.solver.solidForceData()));
+    double* Fa = a.solver.solidForceData();
     std::copy(F, F + 3*bs, Fa);
     a.imprint.forces(fa, ta);
     vector arm(Zero);
@@ -290,7 +290,7 @@ TEST(imprint, sharedCellsAndForces)
     for (int y = 0; y < g.ny; ++y)
     for (int xi = 0; xi < g.nx; ++xi)
     {
-        if (a.imprint.gammaSum(g.index(xi, y, z)) > 0)
+        if (a.imprint.coveredFraction(xi, y, z) > 0)
         {
             arm += vector(xi + 0.5, y + 0.5, z + 0.5) - x[0];
         }
@@ -324,7 +324,7 @@ TEST(imprint, threadCountIndependent)
 
         const latticeGrid& g = t.solver.grid();
         const std::ptrdiff_t bs = g.blockSize;
-        double* F = static_cast<double*>(const_cast<void*>(t.solver.solidForceData()));
+        double* F = t.solver.solidForceData();
         for (std::ptrdiff_t i = 0; i < 3*bs; ++i)
         {
             F[i] = std::sin(0.37*i);
@@ -332,7 +332,7 @@ TEST(imprint, threadCountIndependent)
         vectorField f, tq;
         t.imprint.forces(f, tq);
 
-        const double* s = static_cast<const double*>(t.solver.solidData());
+        const double* s = t.solver.solidFieldData();
         if (s1.empty())
         {
             s1.assign(s, s + 4*bs);
@@ -373,8 +373,8 @@ void checkByPlanes()
     auto fraction = model("planeCut");
     LbmSolver<D3Q15, Real> sA(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0));
     LbmSolver<D3Q15, Real> sB(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0));
-    particleImprint iA(sA, *fraction, particleImprint::weighting::NobleTorczynski, tau);
-    particleImprint iB(sB, *fraction, particleImprint::weighting::NobleTorczynski, tau);
+    ParticleImprint<Real> iA(sA, *fraction, particleImprint::weighting::NobleTorczynski, tau);
+    ParticleImprint<Real> iB(sB, *fraction, particleImprint::weighting::NobleTorczynski, tau);
 
     for (label step = 0; step < 3; ++step)
     {
@@ -418,8 +418,7 @@ void checkByPlanes()
         for (int y = 0; y < g.ny; ++y)
         for (int xi = 0; xi < g.nx; ++xi)
         {
-            const std::ptrdiff_t idx = g.index(xi, y, z);
-            gDiffer += iA.gammaSum(idx) != iB.gammaSum(idx);
+            gDiffer += iA.coveredFraction(xi, y, z) != iB.coveredFraction(xi, y, z);
         }
         EXPECT_EQ(gDiffer, 0) << "cells whose sum of fractions differs";
 
@@ -462,7 +461,7 @@ TEST(Imprint, rowsWithoutSolidTakeThePlainCollision)
         LbmSolver<D3Q15, double> plain(domain, {}, {1/tau, 1/tau}, F);
         LbmSolver<D3Q15, double> psc(domain, {}, {1/tau, 1/tau}, F);
         auto fraction = model("planeCut");
-        particleImprint imprint
+        ParticleImprint<double> imprint
         (
             psc, *fraction, particleImprint::weighting::NobleTorczynski, tau
         );
@@ -494,7 +493,7 @@ TEST(Imprint, rowsWithoutSolidTakeThePlainCollision)
                 char& cov = covered[y + g.ny*z];
                 for (int x = 0; x < g.nx; ++x)
                 {
-                    cov = cov || imprint.gammaSum(g.index(x, y, z)) > 0;
+                    cov = cov || imprint.coveredFraction(x, y, z) > 0;
                 }
                 if (!byPlanes)
                 {

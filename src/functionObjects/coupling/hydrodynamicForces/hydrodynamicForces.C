@@ -75,22 +75,11 @@ Foam::vector Foam::functionObjects::hydrodynamicForces::superficialVelocity
     vectorField U;
     f.fields(rho, U);
 
-    const labelVector& n = f.domain().n();
-    const lbm::latticeGrid& g = f.solver().grid();
+    const scalarField gamma(c.solidFraction());
     vector sum(Zero);
-    label cell = 0;
-    for (label z = 0; z < n.z(); ++z)
+    forAll(U, cell)
     {
-        for (label y = 0; y < n.y(); ++y)
-        {
-            for (label x = 0; x < n.x(); ++x)
-            {
-                const scalar gamma =
-                    min(c.imprint().gammaSum(g.index(x, y, z)), 1.0);
-                sum += (1 - gamma)*U[cell];
-                ++cell;
-            }
-        }
+        sum += (1 - gamma[cell])*U[cell];
     }
     return sum/f.domain().nCells();
 }

@@ -36,7 +36,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
-#include "streamCollideAA.H"
+#include "kernelTypes.H"
 
 namespace Foam
 {
