@@ -9,6 +9,7 @@
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
 copyCase lbmDem/shearCell full
+shearCellSetup -case full > full/log.shearCellSetup 2>&1 || fail "shearCellSetup failed"
 setEntry full/system/controlDict startFrom startTime
 setEntry full/system/controlDict writeControl timeStep
 setEntry full/system/controlDict writeInterval 41
@@ -57,6 +58,7 @@ note "ok: one thread gives the same populations, particles and contacts as $(npr
 # A longer run: eta_r at phi = 0.3 between Krieger-Dougherty (2.75) and
 # Boyer et al. (3.31), each +-25 % (the microstructure needs strain ~1)
 copyCase lbmDem/shearCell long
+shearCellSetup -case long > long/log.shearCellSetup 2>&1 || fail "shearCellSetup failed"
 setEntry long/system/controlDict startFrom startTime
 setEntry long/system/controlDict endTime 0.0019         # strain 2
 setEntry long/constant/fluidProperties writeVTK no

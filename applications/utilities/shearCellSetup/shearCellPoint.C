@@ -1,0 +1,304 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "shearCellPoint.H"
+#include "inputChecks.H"
+#include "mathematicalConstants.H"
+#include "OStringStream.H"
+#include "IOmanip.H"
+#include <cmath>
+
+using Foam::constant::mathematical::pi;
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::shearCellPoint::read(const dictionary& dict)
+{
+    Dmax = inputChecks::getPositive(dict, "Dmax", "Largest particle diameter D_p (m)");
+    alpha = inputChecks::getScalarOrDefault
+    (
+        dict, "alpha", 0.8, 0, 1, true,
+        "Smallest over largest diameter: D uniform in [alpha Dmax, Dmax]"
+    );
+    rho = inputChecks::getPositive(dict, "rho", "Fluid and particle density (kg/m^3)");
+    mu = inputChecks::getPositive(dict, "mu", "Fluid viscosity eta_f (Pa s)");
+    phi = inputChecks::getScalar(dict, "phi", 0, 0.7405, true, "Solid fraction");
+    seed = inputChecks::getLabelOrDefault(dict, "seed", 1, 0, labelMax);
+
+    if (!dict.isDict("contact"))
+    {
+        inputChecks::fatal
+        (
+            dict, "contact",
+            "Missing sub-dictionary 'contact', e.g. contact { kn 1000;"
+            " Dref 7.1e-5; knExponent 1; restitution 0.7; mu 0.5; }"
+        );
+    }
+    const dictionary& cd = dict.subDict("contact");
+    knRef = inputChecks::getPositive(cd, "kn", "Normal contact stiffness (N/m) at Dref");
+    Dref = inputChecks::getScalarOrDefault
+    (
+        cd, "Dref", Dmax, 0, GREAT, true,
+        "Diameter (m) at which kn is given (default Dmax)"
+    );
+    knExponent = inputChecks::getScalarOrDefault
+    (
+        cd, "knExponent", 1, -10, 10, false,
+        "kn scales as (Dmax/Dref)^knExponent (1: overlap/D kept at a stress)"
+    );
+    restitution = inputChecks::getScalar(cd, "restitution", 0, 1, true);
+    muP = inputChecks::getScalarOrDefault(cd, "mu", 0.5, 0, GREAT, false, "Friction coefficient mu_p");
+
+    gammaDot = inputChecks::getPositive(dict, "gammaDot", "Shear rate (1/s)");
+    box = inputChecks::get<vector>(dict, "box", "Box lengths (Lx Ly Lz) in Dmax");
+    cellsPerDiameter = inputChecks::getScalar
+    (
+        dict, "cellsPerDiameter", 4, 64, false,
+        "Lattice cells per Dmax (at least 4: the drag of partially"
+        " saturated cells falls quickly below)"
+    );
+    endStrain = inputChecks::getPositive(dict, "endStrain", "Strain gammadot t at the end");
+    averageFrom = inputChecks::getScalarOrDefault
+    (
+        dict, "averageFrom", 1, 0, endStrain, false,
+        "Strain from which the results are averaged"
+    );
+
+    const dictionary& sd = dict.subOrEmptyDict("steadyState");
+    steadyWindow = inputChecks::getScalarOrDefault
+    (
+        sd, "window", 0, 0, GREAT, false,
+        "Strain window of the steady-state test (0: run to endStrain)"
+    );
+    steadyTolerance = inputChecks::getScalarOrDefault
+    (
+        sd, "tolerance", 0.02, 0, 1, true,
+        "Relative change of the window mean of eta_r accepted as steady"
+    );
+
+    const dictionary& ld = dict.subOrEmptyDict("lattice");
+    MaMax = inputChecks::getScalarOrDefault(ld, "MaMax", 0.1, 0, 0.3, true);
+    tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
+    tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
+
+    const dictionary& simDict = dict.subOrEmptyDict("similarity");
+    ReSim = inputChecks::getScalarOrDefault
+    (
+        simDict, "Re", 0, 0, GREAT, false,
+        "Particle Reynolds number simulated when Re_p is below it"
+        " (0: off)"
+    );
+}
+
+
+void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
+{
+    dx = Dmax/cellsPerDiameter;
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar n = box[d]*cellsPerDiameter;
+        cells[d] = label(n + 0.5);
+        if (cells[d] < 1 || mag(n - cells[d]) > 1e-6*n)
+        {
+            OStringStream os;
+            os  << "box " << box << " x cellsPerDiameter "
+                << cellsPerDiameter << " is not a whole number of cells"
+                << " along " << "xyz"[d] << " (" << n << ")";
+            inputChecks::fatal(dict, "box", os.str());
+        }
+    }
+
+    U = 0.5*gammaDot*H();
+
+    const dictionary& ld = dict.subOrEmptyDict("lattice");
+    if (ld.found("tau"))
+    {
+        tau = inputChecks::getScalar(ld, "tau", tauMin, tauMax);
+    }
+    else
+    {
+        // The largest step that keeps the plates within MaMax
+        const scalar nu = muSim/rho;
+        const scalar tauMa = 0.5 + std::sqrt(3.0)*MaMax*nu/(U*dx);
+        tau = min(tauMax, tauMa);
+        if (tau < tauMin)
+        {
+            OStringStream os;
+            os  << "No relaxation time in [tauMin, tauMax] = [" << tauMin
+                << ", " << tauMax << "] keeps the plates' lattice Mach"
+                << " number within MaMax " << MaMax << ": it is "
+                << MachAt(tauMin) << " at tauMin (tau " << tauMa
+                << " would give MaMax, below the stable and accurate"
+                << " range)." << nl
+                << "    The lattice Mach number is (tau - 1/2) Re_p"
+                << " box_z/(2 sqrt(3) n) for n cells per diameter: use"
+                << " more cellsPerDiameter (Ma ~ 1/n), a lower gammaDot"
+                << " or a higher mu";
+            inputChecks::fatal(dict, "gammaDot", os.str());
+        }
+    }
+
+    Ma = MachAt(tau);
+    if (Ma > MaMax*(1 + 1e-9))
+    {
+        OStringStream os;
+        os  << "tau " << tau << " gives the plates a lattice Mach number "
+            << Ma << ", above MaMax " << MaMax << "." << nl
+            << "    Remove lattice/tau to let the set-up choose, or lower"
+            << " it to " << 0.5 + (tau - 0.5)*MaMax/Ma;
+        inputChecks::fatal(ld, "tau", os.str());
+    }
+    dt = (tau - 0.5)*dx*dx/(3*muSim/rho);
+    stepsPerStrain = 1/(gammaDot*dt);
+}
+
+
+void Foam::shearCellPoint::demSteps()
+{
+    // The stiffest contact: a pair of the smallest spheres
+    const scalar m = rho*pi/6*pow3(alpha*Dmax);
+    const scalar mEff = 0.5*m;
+    const scalar l = std::log(restitution);
+    const scalar zeta = -l/std::sqrt(sqr(pi) + l*l);
+    contactTime = pi/std::sqrt(knSim/mEff*(1 - zeta*zeta));
+    subSteps = max(label(1), label(std::ceil(dt/(contactTime/50)*(1 - 1e-12))));
+    demStep = dt/subSteps;
+}
+
+
+Foam::scalar Foam::shearCellPoint::MachAt(const scalar t) const
+{
+    const scalar step = (t - 0.5)*dx*dx/(3*muSim/rho);
+    return std::sqrt(3.0)*U*step/dx;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::shearCellPoint::shearCellPoint(const dictionary& dict)
+{
+    read(dict);
+
+    kn = knRef*std::pow(Dmax/Dref, knExponent);
+    Rep = rho*gammaDot*sqr(Dmax)/mu;
+    kappa = kn/(mu*gammaDot*Dmax);
+
+    s = (ReSim > 0 && Rep < ReSim) ? Rep/ReSim : 1;
+    muSim = s*mu;
+    knSim = s*kn;
+
+    chooseLattice(dict);
+    demSteps();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::shearCellPoint::writeValues(Ostream& os) const
+{
+    const vector Lm(L());
+    os.precision(12);
+
+    os  << "// The physical point" << nl;
+    os.writeEntry("Dmax", Dmax);
+    os.writeEntry("alpha", alpha);
+    os.writeEntry("phi", phi);
+    os.writeEntry("seed", seed);
+    os.writeEntry("rho", rho);
+    os.writeEntry("muPhysical", mu);
+    os.writeEntry("knPhysical", kn);
+    os.writeEntry("restitution", restitution);
+    os.writeEntry("muP", muP);
+    os.writeEntry("gammaDot", gammaDot);
+
+    os  << nl << "// As simulated (mu and kn lowered by s with the similarity)"
+        << nl;
+    os.writeEntry("similarityFactor", s);
+    os.writeEntry("stressScale", 1/s);
+    os.writeEntry("mu", muSim);
+    os.writeEntry("kn", knSim);
+    os.writeEntry("dx", dx);
+    os.writeEntry("tau", tau);
+    os.writeEntry("L", Lm);
+    os.writeEntry("Ubottom", vector(-U, 0, 0));
+    os.writeEntry("Utop", vector(U, 0, 0));
+
+    os  << nl << "// The run (s)" << nl;
+    os.writeEntry("endTime", endTime());
+    os.writeEntry("writeInterval", endTime()/4);
+    os.writeEntry("averageFrom", averageFrom/gammaDot);
+    os.writeEntry("steadyWindow", steadyWindow/gammaDot);
+    os.writeEntry("steadyTolerance", steadyTolerance);
+
+    os  << nl << "// Dimensionless groups and cost" << nl;
+    os.writeEntry("Re_p", Rep);
+    os.writeEntry("Re_sim", s < 1 ? ReSim : Rep);
+    os.writeEntry("kappa", kappa);
+    os.writeEntry("Ma", Ma);
+    os.writeEntry("cellsPerDiameter", cellsPerDiameter);
+    os.writeEntry("stepsPerStrain", stepsPerStrain);
+    os.writeEntry("steps", label(std::ceil(endStrain*stepsPerStrain)));
+    os.writeEntry("subSteps", subSteps);
+}
+
+
+void Foam::shearCellPoint::print(Ostream& os) const
+{
+    os  << "Shear-cell point" << nl
+        << "    D_p = " << Dmax << " m (D in [" << alpha*Dmax << ", "
+        << Dmax << "]), phi " << phi << ", seed " << seed << nl
+        << "    eta_f = " << mu << " Pa s, rho = " << rho
+        << " kg/m^3, gammadot = " << gammaDot << " 1/s" << nl
+        << "    k_n = " << kn << " N/m ("
+        << knRef << " (D_p/" << Dref << ")^" << knExponent
+        << "), e = " << restitution << ", mu_p = " << muP << nl
+        << "    box " << box << " D_p = " << L() << " m, plates at +-"
+        << U << " m/s" << nl
+        << "Dimensionless groups" << nl
+        << "    Re_p = rho gammadot D_p^2/eta_f = " << Rep
+        << " (= the Stokes number, neutrally buoyant)" << nl
+        << "    kappa = k_n/(eta_f gammadot D_p) = " << kappa << nl
+        << "    the viscous number I_v = eta_f gammadot/P is measured"
+        << " (suspensionStress)" << nl;
+    if (s < 1)
+    {
+        os  << "Stokes-limit similarity (Re_p " << Rep << " < Re_sim "
+            << ReSim << "): eta_f and k_n lowered by s = " << s
+            << " (simulated " << muSim << " Pa s, " << knSim
+            << " N/m), kappa kept, stresses mapped back by 1/s = "
+            << 1/s << nl;
+    }
+    else if (ReSim > 0)
+    {
+        os  << "Stokes-limit similarity not needed: Re_p " << Rep
+            << " >= Re_sim " << ReSim << nl;
+    }
+    os  << "Lattice" << nl
+        << "    dx = D_p/" << cellsPerDiameter << " = " << dx << " m, "
+        << cells[0] << " x " << cells[1] << " x " << cells[2]
+        << " cells" << nl
+        << "    tau = " << tau << " (in [" << tauMin << ", " << tauMax
+        << "], plates' lattice Mach " << Ma << " <= " << MaMax << ")"
+        << nl
+        << "    dt = " << dt << " s, " << stepsPerStrain
+        << " lattice steps per unit strain" << nl
+        << "DEM" << nl
+        << "    t_c = " << contactTime << " s (smallest pair), "
+        << subSteps << " sub-steps of " << demStep << " s = t_c/"
+        << contactTime/demStep << " per lattice step" << nl
+        << "Run" << nl
+        << "    strain " << endStrain << " (averages from " << averageFrom
+        << "): " << label(std::ceil(endStrain*stepsPerStrain))
+        << " lattice steps, end time " << endTime() << " s" << nl;
+    if (steadyWindow > 0)
+    {
+        os  << "    stops early once the mean eta_r of the last "
+            << steadyWindow << " strain changes by less than "
+            << steadyTolerance << " from the window before" << nl;
+    }
+}
+
+
+// ************************************************************************* //

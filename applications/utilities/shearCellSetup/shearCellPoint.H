@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::shearCellPoint
+
+Description
+    One point of the shear-cell study, defined by its physical parameters
+    (system/shearCellDict), and what follows from them:
+    - the dimensionless groups: the particle Reynolds number
+      Re_p = rho gammadot D^2/eta_f (the Stokes number, for neutrally
+      buoyant particles), the stiffness number kappa = k_n/(eta_f gammadot
+      D) and the cost in lattice steps per unit strain,
+      3 n^2/((tau - 1/2) Re_p) for n cells per diameter;
+    - the lattice: the cell dx = D/n and the largest relaxation time tau
+      (the largest time step) that keeps the plates' lattice Mach number
+      within MaMax, bounded by [tauMin, tauMax]; a point for which no tau
+      in that range keeps Ma <= MaMax is refused, with what would make it
+      possible;
+    - the Stokes-limit similarity, if asked for: when Re_p is below the
+      simulated Re_sim, inertia is negligible and the point is run with the
+      fluid viscosity and the contact stiffness both lowered by
+      s = Re_p/Re_sim (kappa kept, the cost divided by s), the stresses
+      mapped back by 1/s;
+    - the run: end time and averaging window from strains.
+
+    The stiffness scales with the diameter: k_n = k_n,ref (D/D_ref)^p
+    (p = 1 keeps the overlap per diameter at a given stress).
+
+SourceFiles
+    shearCellPoint.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef shearCellPoint_H
+#define shearCellPoint_H
+
+#include "dictionary.H"
+#include "vector.H"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class shearCellPoint Declaration
+\*---------------------------------------------------------------------------*/
+
+class shearCellPoint
+{
+public:
+
+    // Public Data: the physical point (SI)
+
+        scalar Dmax, alpha, rho, mu, phi;
+        label seed;
+        scalar knRef, Dref, knExponent, restitution, muP;
+        scalar gammaDot;
+        vector box;                 //!< box lengths in Dmax
+        scalar cellsPerDiameter;
+        scalar endStrain, averageFrom;
+        scalar steadyWindow, steadyTolerance;   //!< window 0: no early stop
+        scalar MaMax, tauMin, tauMax;
+        scalar ReSim;               //!< 0: no similarity
+
+
+    // Public Data: derived
+
+        scalar kn;                  //!< physical stiffness at Dmax (N/m)
+        scalar Rep, kappa;
+        scalar s;                   //!< similarity factor (1: none)
+        scalar muSim, knSim;        //!< as simulated
+        scalar dx, tau, Ma, dt, U;
+        scalar stepsPerStrain;
+        label cells[3];
+        scalar contactTime, demStep;
+        label subSteps;
+
+
+private:
+
+    // Private Member Functions
+
+        void read(const dictionary& dict);
+        void chooseLattice(const dictionary& dict);
+        void demSteps();
+
+
+public:
+
+    // Constructors
+
+        //- Read the point and derive the rest; input errors name the entry
+        explicit shearCellPoint(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- The box (m)
+        vector L() const { return Dmax*box; }
+
+        //- The gap between the plates (m)
+        scalar H() const { return Dmax*box.z(); }
+
+        scalar endTime() const { return endStrain/gammaDot; }
+
+        //- Lattice Mach number of plates moving at +-U, at tau
+        scalar MachAt(const scalar tau) const;
+
+        //- Write the derived values as the entries of a dictionary
+        void writeValues(Ostream& os) const;
+
+        //- Describe the point: groups, lattice, DEM, cost
+        void print(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

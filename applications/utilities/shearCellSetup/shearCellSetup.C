@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later (links OpenFOAM)
+-------------------------------------------------------------------------------
+Application
+    shearCellSetup
+
+Group
+    grpPreProcessingUtilities
+
+Description
+    Derives one point of the shear-cell study from its physical parameters
+    (system/shearCellDict, see shearCellPoint): chooses the lattice
+    (cell size, relaxation time within the stable and accurate range), the
+    Stokes-limit similarity if asked for, the run's end and averaging
+    times, and writes them to constant/shearCellValues, which the case's
+    dictionaries include:
+    \verbatim
+    point { #include "<constant>/shearCellValues" }
+    dx      $:point.dx;
+    \endverbatim
+    Prints the dimensionless groups, the lattice, the DEM sub-steps and the
+    cost. A point that no lattice can run within the limits is refused,
+    with what would make it possible.
+
+Usage
+    \b shearCellSetup [-dict <file>]
+
+    system/shearCellDict:
+    \verbatim
+    Dmax            7.1e-5;     // m, D_p
+    alpha           0.8;        // D uniform in [alpha Dmax, Dmax]
+    rho             1165;       // kg/m^3, fluid and particles
+    mu              0.0206;     // Pa s, eta_f
+    phi             0.3;
+    seed            1;
+    contact
+    {
+        kn          1000;       // N/m at Dref
+        Dref        7.1e-5;     // m (default Dmax)
+        knExponent  1;          // kn ~ (Dmax/Dref)^knExponent
+        restitution 0.7;
+        mu          0.5;        // mu_p
+    }
+    gammaDot        1056;       // 1/s
+    box             (8 8 8);    // in Dmax; plates on z, periodic x, y
+    cellsPerDiameter 8;
+    endStrain       3;
+    averageFrom     1;          // strain
+    steadyState     { window 1; tolerance 0.02; }   // optional early stop
+    lattice         { MaMax 0.1; tauMin 0.55; tauMax 1; }  // or { tau 0.8; }
+    similarity      { Re 0.3; } // optional: Stokes-limit similarity
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "shearCellPoint.H"
+
+using namespace Foam;
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Derive a shear-cell point from its physical parameters:"
+        " writes constant/shearCellValues"
+    );
+    argList::noParallel();
+    argList::addOption("dict", "file", "Alternative to system/shearCellDict");
+
+    #include "setRootCase.H"
+
+    // Not the case's controlDict: it includes the values written here
+    dictionary controlDict;
+    controlDict.add("deltaT", 1);
+    controlDict.add("writeFrequency", 1);
+    Time runTime
+    (
+        controlDict, args.rootPath(), args.caseName(), "system", "constant",
+        false, false
+    );
+
+    const fileName dictPath
+    (
+        args.getOrDefault<fileName>("dict", runTime.system()/"shearCellDict")
+    );
+    IOdictionary dict
+    (
+        IOobject
+        (
+            dictPath.name(),
+            dictPath.isAbsolute() ? dictPath.path() : fileName(dictPath.path()),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    const shearCellPoint point(dict);
+    point.print(Info);
+
+    const fileName out(runTime.constant()/"shearCellValues");
+    {
+        OFstream os(out);
+        IOobject io("shearCellValues", runTime.constant(), runTime);
+        io.writeHeader(os, "dictionary");
+        os  << "// Written by shearCellSetup from " << dict.objectPath()
+            << ": do not edit, edit that file and rerun" << nl << nl;
+        point.writeValues(os);
+        IOobject::writeEndDivider(os);
+    }
+    Info<< "Written " << out << nl << nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
