@@ -238,6 +238,7 @@ void Foam::shearCellPoint::writeValues(Ostream& os) const
     os.writeEntry("kappa", kappa);
     os.writeEntry("Ma", Ma);
     os.writeEntry("cellsPerDiameter", cellsPerDiameter);
+    os.writeEntry("nCells", scalar(cells[0])*cells[1]*cells[2]);
     os.writeEntry("stepsPerStrain", stepsPerStrain);
     os.writeEntry("steps", label(std::ceil(endStrain*stepsPerStrain)));
     os.writeEntry("subSteps", subSteps);

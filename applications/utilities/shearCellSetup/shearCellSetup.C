@@ -103,7 +103,7 @@ int main(int argc, char *argv[])
     const shearCellPoint point(dict);
     point.print(Info);
 
-    const fileName out(runTime.constant()/"shearCellValues");
+    const fileName out(runTime.path()/runTime.constant()/"shearCellValues");
     {
         OFstream os(out);
         IOobject io("shearCellValues", runTime.constant(), runTime);
