@@ -8,6 +8,7 @@
 #include "mathematicalConstants.H"
 #include "OStringStream.H"
 #include "IOmanip.H"
+#include "Switch.H"
 #include <cmath>
 
 using Foam::constant::mathematical::pi;
@@ -83,6 +84,8 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
 
+    writeVTK = dict.getOrDefault<bool>("writeVTK", true);
+
     const dictionary& simDict = dict.subOrEmptyDict("similarity");
     ReSim = inputChecks::getScalarOrDefault
     (
@@ -113,7 +116,15 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
     U = 0.5*gammaDot*H();
 
     const dictionary& ld = dict.subOrEmptyDict("lattice");
-    if (ld.found("tau"))
+    const entry* tauEntry = ld.findEntry("tau", keyType::LITERAL);
+    const bool chosen =
+        !tauEntry
+     || (
+            tauEntry->isStream() && tauEntry->stream().size()
+         && tauEntry->stream()[0].isWord()
+         && tauEntry->stream()[0].wordToken() == "auto"
+        );
+    if (!chosen)
     {
         tau = inputChecks::getScalar(ld, "tau", tauMin, tauMax);
     }
@@ -226,6 +237,7 @@ void Foam::shearCellPoint::writeValues(Ostream& os) const
     os.writeEntry("Utop", vector(U, 0, 0));
 
     os  << nl << "// The run (s)" << nl;
+    os.writeEntry("writeVTK", Switch(writeVTK));
     os.writeEntry("endTime", endTime());
     os.writeEntry("writeInterval", endTime()/4);
     os.writeEntry("averageFrom", averageFrom/gammaDot);

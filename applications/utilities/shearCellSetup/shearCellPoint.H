@@ -62,6 +62,7 @@ public:
         scalar steadyWindow, steadyTolerance;   //!< window 0: no early stop
         scalar MaMax, tauMin, tauMax;
         scalar ReSim;               //!< 0: no similarity
+        bool writeVTK;              //!< VTK output of the modules
 
 
     // Public Data: derived

@@ -49,7 +49,9 @@ Usage
     averageFrom     1;          // strain
     steadyState     { window 1; tolerance 0.02; }   // optional early stop
     lattice         { MaMax 0.1; tauMin 0.55; tauMax 1; }  // or { tau 0.8; }
+                                // (tau auto: chosen, the default)
     similarity      { Re 0.3; } // optional: Stokes-limit similarity
+    writeVTK        yes;        // VTK output of the fluid and particles
     \endverbatim
 
 \*---------------------------------------------------------------------------*/

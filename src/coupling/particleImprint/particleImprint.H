@@ -138,6 +138,14 @@ public:
         //  inside the kernel's sweeps since the last call
         virtual void sweepSeconds(double& imprinting, double& forces) = 0;
 
+        //- The fluid that the collision of the last step slaved to each
+        //  sphere (after forces()): the sum over its cells of its share
+        //  of B, a volume (cells), and of share B |r|^2 (cells^3)
+        void slavedFluid(scalarField& volume, scalarField& moment) const
+        {
+            fields_.sumSlaved(cover_.partStart(), volume, moment);
+        }
+
         //- The weighting B of a covered fraction
         scalar B(const scalar gamma) const { return fields_.B(gamma); }
 

@@ -22,7 +22,9 @@ Foam::coupling::imprintFields::imprintFields
     tau_(tau),
     planeSums_(),
     partForce_(),
-    partTorque_()
+    partTorque_(),
+    partSlaved_(),
+    partSlavedR2_()
 {}
 
 
@@ -36,6 +38,8 @@ void Foam::coupling::imprintFields::prepare
 {
     partForce_.resize(nParts);
     partTorque_.resize(nParts);
+    partSlaved_.resize(nParts);
+    partSlavedR2_.resize(nParts);
 
     const std::size_t nSums = 4*std::size_t(grid_.nx)*grid_.ny;
     planeSums_.resize(std::max(int(planeSums_.size()), nThreads));
@@ -90,6 +94,30 @@ void Foam::coupling::imprintFields::sumParts
         }
         force[p] = fp;
         torque[p] = tp;
+    }
+}
+
+
+void Foam::coupling::imprintFields::sumSlaved
+(
+    const std::vector<label>& partStart,
+    scalarField& volume,
+    scalarField& moment
+) const
+{
+    const label n = label(partStart.size()) - 1;
+    volume.setSize(n);
+    moment.setSize(n);
+    for (label p = 0; p < n; ++p)
+    {
+        scalar v = 0, m = 0;
+        for (label q = partStart[p]; q < partStart[p + 1]; ++q)
+        {
+            v += partSlaved_[q];
+            m += partSlavedR2_[q];
+        }
+        volume[p] = v;
+        moment[p] = m;
     }
 }
 

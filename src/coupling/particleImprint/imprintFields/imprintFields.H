@@ -84,6 +84,12 @@ private:
         std::vector<vector> partForce_;
         std::vector<vector> partTorque_;
 
+        //- The fluid of each part that the collision slaves to the solid
+        //  in a step: sum over its cells of share B (cells), and of
+        //  share B |r|^2 (cells^3, r from the sphere's centre)
+        std::vector<scalar> partSlaved_;
+        std::vector<scalar> partSlavedR2_;
+
 
 public:
 
@@ -165,7 +171,8 @@ public:
         //- The force and torque of a plane part from the cell forces F
         //  (blocks stride apart) and sums of fractions GS (with Inverse
         //  their inverses, as writePlane<true> writes them), row r at
-        //  rowStart(r)
+        //  rowStart(r); and the fluid the collision slaved to it, from the
+        //  cells' weightings B (indexed as F)
         template<bool Inverse, class Real, class RowStart>
         void partForces
         (
@@ -174,6 +181,7 @@ public:
             const Real* F,
             const std::ptrdiff_t stride,
             const double* GS,
+            const Real* B,
             const RowStart& rowStart
         );
 
@@ -183,6 +191,16 @@ public:
             const std::vector<label>& partStart,
             vectorField& force,
             vectorField& torque
+        ) const;
+
+        //- Each sphere's slaved fluid from its parts, in plane order: the
+        //  volume sum share B (cells) and the moment sum share B |r|^2
+        //  (cells^3) of its covered cells in the last step
+        void sumSlaved
+        (
+            const std::vector<label>& partStart,
+            scalarField& volume,
+            scalarField& moment
         ) const;
 };
 

@@ -92,6 +92,7 @@ void Foam::coupling::imprintFields::partForces
     const Real* F,
     const std::ptrdiff_t bs,
     const double* GS,
+    const Real* Bc,
     const RowStart& rowStart
 )
 {
@@ -102,6 +103,7 @@ void Foam::coupling::imprintFields::partForces
     const scalar* gRow = plane.gamma.data() + part.gamma0;
     const rowSpan* rows = plane.rows.data();
     vector fp(Zero), tp(Zero);
+    scalar slaved = 0, slavedR2 = 0;
 
     // Per row the sums of the shares of the cell forces f and of rx f;
     // the torque (rx, dy, dz) x f follows with the row's dy and dz
@@ -109,6 +111,7 @@ void Foam::coupling::imprintFields::partForces
     {
         const rowSpan& row = rows[r];
         double sfx = 0, sfy = 0, sfz = 0, srfy = 0, srfz = 0;
+        double sw = 0, swx2 = 0;
         forRuns
         (
             row.i0, row.i1, nx, px,
@@ -120,6 +123,7 @@ void Foam::coupling::imprintFields::partForces
                 const Real* __restrict__ Fx = F + idx;
                 const Real* __restrict__ Fy = F + bs + idx;
                 const Real* __restrict__ Fz = F + 2*bs + idx;
+                const Real* __restrict__ Bm = Bc + idx;
                 const scalar rx0 = lo + 0.5 - cx;
                 // (runs are short: a vector reduction costs more than it
                 // saves)
@@ -139,6 +143,9 @@ void Foam::coupling::imprintFields::partForces
                     sfz += fz;
                     srfy += rx*fy;
                     srfz += rx*fz;
+                    const double w = share*double(Bm[m]);
+                    sw += w;
+                    swx2 += w*rx*rx;
                 }
             }
         );
@@ -147,10 +154,14 @@ void Foam::coupling::imprintFields::partForces
         const scalar dy = row.dy;
         fp += vector(sfx, sfy, sfz);
         tp += vector(dy*sfz - dz*sfy, dz*sfx - srfz, srfy - dy*sfx);
+        slaved += sw;
+        slavedR2 += swx2 + sw*(dy*dy + dz*dz);
     }
 
     partForce_[part.slot] = fp;
     partTorque_[part.slot] = tp;
+    partSlaved_[part.slot] = slaved;
+    partSlavedR2_[part.slot] = slavedR2;
 }
 
 

@@ -107,13 +107,14 @@ void Foam::coupling::ImprintPlanes<Real>::endPlane(const int z)
     const int t = omp_get_thread_num();
     const int nx = cover_.grid().nx;
     const std::ptrdiff_t nxy = std::ptrdiff_t(nx)*cover_.grid().ny;
-    const Real* F = planeFields_[t].data() + 4*nxy;
+    const Real* B = planeFields_[t].data();
+    const Real* F = B + 4*nxy;
     const sphereCover::planeData& plane = cover_.plane(z);
     for (const sphereCover::planePart& part : plane.parts)
     {
         fields_.partForces<true, Real>
         (
-            part, plane, F, nxy, planeGamma_[t].data(),
+            part, plane, F, nxy, planeGamma_[t].data(), B,
             [nx](const sphereCover::rowSpan& row)
             {
                 return std::ptrdiff_t(row.jj)*nx;

@@ -66,6 +66,7 @@ void Foam::coupling::ParticleImprint<Real>::gather
     // then each sphere sums its parts in plane order
     const lbm::latticeGrid& g = cover_.grid();
     const Real* F = solver_.solidForceData();
+    const Real* B = solver_.solidFieldData();
     const double* GS = gammaSum_.data();
     const int nz = cover_.nPlanes();
     const std::ptrdiff_t bs = g.blockSize;
@@ -96,7 +97,7 @@ void Foam::coupling::ParticleImprint<Real>::gather
             }
             fields_.partForces<false, Real>
             (
-                part, plane, F, bs, GS,
+                part, plane, F, bs, GS, B,
                 [](const sphereCover::rowSpan& row) { return row.base; }
             );
         }
