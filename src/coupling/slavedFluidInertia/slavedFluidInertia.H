@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::coupling::slavedFluidInertia
+
+Description
+    The inertia of the fluid that partially saturated cells slave to a
+    sphere, taken in the step that accelerates the sphere rather than one
+    lattice step late.
+
+    In a covered cell the collision relaxes the fluid to the solid velocity
+    at the rate B, and hands the momentum it takes to the sphere: the fluid
+    inside a sphere moves with it, and when the sphere's velocity changes by
+    dv in a lattice step, the next step's collision takes the momentum
+    M dv to bring that fluid along (M = rho_f sum share B dx^3 over its
+    cells, about the sphere's own mass when neutrally buoyant). Held over
+    the DEM sub-steps of the following step, that force lags the motion by
+    one lattice step. Where contacts change the velocity within about a
+    lattice step (dense, frictional, persistent contacts: t_c ~ 1-3
+    lattice steps) the lagging force, of about the sphere's own inertia,
+    pumps energy into the contact oscillations: the run blows up.
+
+    Here the DEM sub-steps of a lattice step integrate each sphere with that
+    fluid's mass M and moment of inertia J = (2/3) rho_f sum share B |r|^2
+    dx^5 added to its own, so it is accelerated together with the sphere;
+    the momentum M dv and angular momentum J domega that this gives the
+    slaved fluid are then returned with the next step's force and torque,
+    when the collision takes them from the sphere. The long-run inertia is
+    that of the lagged scheme (the sphere carries the fluid the collision
+    slaves to it either way); only the lag is removed. Momentum is exactly
+    conserved: fluid + particles + outstanding() is constant.
+
+SourceFiles
+    slavedFluidInertia.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef coupling_slavedFluidInertia_H
+#define coupling_slavedFluidInertia_H
+
+#include "vectorField.H"
+#include "scalarField.H"
+#include "labelList.H"
+#include "Istream.H"
+#include "Ostream.H"
+
+namespace Foam
+{
+namespace coupling
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class slavedFluidInertia Declaration
+\*---------------------------------------------------------------------------*/
+
+class slavedFluidInertia
+{
+    // Private Data, by particle id
+
+        //- Momentum and angular momentum given to the slaved fluid in the
+        //  last step, returned with the next step's force and torque
+        vectorField pendingP_;
+        vectorField pendingL_;
+
+        //- The added mass and moment of inertia of this step, and the
+        //  velocities at its start
+        scalarField M_, J_;
+        vectorField v0_, omega0_;
+
+
+public:
+
+    // Constructors
+
+        slavedFluidInertia() = default;
+
+
+    // Member Functions
+
+        //- Before the DEM sub-steps of a lattice step of dt: the slaved
+        //  fluid of each particle (in the order of ids: volume sum share B
+        //  in cells, moment sum share B r^2 in cells^3, as the imprint
+        //  gives them), fluid density rhoF and cell size dx. Adds last
+        //  step's outstanding momenta to force and torque (N, N m) and
+        //  gives the added mass and moment of inertia of each particle
+        void beforeParticles
+        (
+            const labelUList& id,
+            const vectorField& v,
+            const vectorField& omega,
+            const scalarField& volume,
+            const scalarField& moment,
+            const scalar rhoF,
+            const scalar dx,
+            const scalar dt,
+            vectorField& force,
+            vectorField& torque,
+            scalarField& addedMass,
+            scalarField& addedInertia
+        );
+
+        //- After the DEM sub-steps: what the slaved fluid took, from the
+        //  particles' new velocities (any order, by id)
+        void afterParticles
+        (
+            const labelUList& id,
+            const vectorField& v,
+            const vectorField& omega
+        );
+
+        //- Momentum given to the slaved fluid, not yet returned (kg m/s)
+        vector outstanding() const;
+
+        //- Exact binary state (restarts repeat the run bit for bit)
+        void write(Ostream& os) const;
+        void read(Istream& is);
+};
+
+
+} // End namespace coupling
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
