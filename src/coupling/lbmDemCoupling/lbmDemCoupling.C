@@ -92,17 +92,6 @@ Foam::lbmDemCoupling::lbmDemCoupling
 )
 :
     solverModule(name, runTime, moduleDict),
-    dict_
-    (
-        IOobject
-        (
-            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    ),
     fluid_(lookupModule<lbmFluid>("fluid", "fluid")),
     particles_(lookupModule<demParticles>("particles", "particles")),
     force_(),

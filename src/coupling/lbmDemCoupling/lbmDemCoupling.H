@@ -87,7 +87,6 @@ SourceFiles
 #define lbmDemCoupling_H
 
 #include "solverModule.H"
-#include "IOdictionary.H"
 #include "lbmFluid.H"
 #include "demParticles.H"
 #include "particleImprint.H"
@@ -105,9 +104,6 @@ class lbmDemCoupling
     public solverModule
 {
     // Private Data
-
-        //- constant/couplingProperties
-        IOdictionary dict_;
 
         //- The coupled modules
         lbmFluid& fluid_;

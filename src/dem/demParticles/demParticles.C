@@ -7,8 +7,6 @@
 #include "particleFile.H"
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
-#include "OFstream.H"
-#include "IFstream.H"
 #include "IOmanip.H"
 #include <chrono>
 
@@ -18,20 +16,6 @@ namespace Foam
 {
     defineTypeNameAndDebug(demParticles, 0);
     addToRunTimeSelectionTable(solverModule, demParticles, dictionary);
-}
-
-
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::fileName Foam::demParticles::statePath() const
-{
-    return runTime_.timePath()/name()/"state";
-}
-
-
-Foam::fileName Foam::demParticles::contactsPath() const
-{
-    return runTime_.timePath()/name()/"contacts";
 }
 
 
@@ -45,17 +29,6 @@ Foam::demParticles::demParticles
 )
 :
     solverModule(name, runTime, moduleDict),
-    dict_
-    (
-        IOobject
-        (
-            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    ),
     solver_(dict_, boxDomain::read(runTime, &dict_)),
     nSub_(1),
     dtSub_(0),
@@ -83,7 +56,7 @@ Foam::demParticles::demParticles
 
     if (readState())
     {
-        Info<< "    initial state: read " << statePath() << " (DEM step "
+        Info<< "    initial state: read " << statePath("state") << " (DEM step "
             << solver_.nSteps() << ")" << nl;
     }
     else
@@ -247,33 +220,24 @@ void Foam::demParticles::report(Ostream& os) const
 
 bool Foam::demParticles::readState()
 {
-    const fileName path(statePath());
-    if (!isFile(path))
+    if (!isFile(statePath("state")))
     {
         return false;
     }
 
-    {
-        IFstream is(path, IOstream::BINARY);
-        IOobject io("state", runTime_.timeName(), name(), runTime_);
-        if (!is.good() || !io.readHeader(is))
-        {
-            FatalIOErrorInFunction(is)
-                << "Cannot read " << path << exit(FatalIOError);
-        }
-        solver_.readParticles(is);
-    }
-
-    const fileName cpath(contactsPath());
-    IFstream is(cpath, IOstream::BINARY);
-    IOobject io("contacts", runTime_.timeName(), name(), runTime_);
-    if (!is.good() || !io.readHeader(is))
-    {
-        FatalIOErrorInFunction(is)
-            << "Cannot read the contact history " << cpath
-            << exit(FatalIOError);
-    }
-    solver_.readContacts(is);
+    readStateFile
+    (
+        "state",
+        [&](Istream& is) { solver_.readParticles(is); },
+        "Cannot read ", "Cannot read "
+    );
+    readStateFile
+    (
+        "contacts",
+        [&](Istream& is) { solver_.readContacts(is); },
+        "Cannot read the contact history ",
+        "Cannot read the contact history "
+    );
     wallForceMean_ = solver_.wallForce();
 
     return true;
@@ -282,33 +246,14 @@ bool Foam::demParticles::readState()
 
 bool Foam::demParticles::writeState() const
 {
-    // Temporary files and rename: an interrupted write keeps a good state
-    auto writeFile = [&](const fileName& path, const word& cls, auto write)
-    {
-        mkDir(path.path());
-        const fileName tmp(path + ".tmp");
-        {
-            OFstream os(tmp, IOstream::BINARY);
-            IOobject io(path.name(), runTime_.timeName(), name(), runTime_);
-            io.writeHeader(os, cls);
-            write(os);
-            if (!os.good())
-            {
-                FatalErrorInFunction
-                    << "Cannot write " << tmp << exit(FatalError);
-            }
-        }
-        Foam::mv(tmp, path);
-    };
-
-    writeFile
+    writeStateFile
     (
-        statePath(), "demParticleState",
+        "state", "demParticleState",
         [&](Ostream& os) { solver_.writeParticles(os); }
     );
-    writeFile
+    writeStateFile
     (
-        contactsPath(), "demContacts",
+        "contacts", "demContacts",
         [&](Ostream& os) { solver_.writeContacts(os); }
     );
 

@@ -100,7 +100,6 @@ SourceFiles
 #define demParticles_H
 
 #include "solverModule.H"
-#include "IOdictionary.H"
 #include "demSolver.H"
 #include "particleVtkWriter.H"
 
@@ -116,9 +115,6 @@ class demParticles
     public solverModule
 {
     // Private Data
-
-        //- constant/particlesProperties
-        IOdictionary dict_;
 
         //- The physics
         dem::demSolver solver_;
@@ -147,12 +143,6 @@ class demParticles
         mutable label reportSteps_;
         scalar totalSeconds_;
         label totalSteps_;
-
-
-    // Private Member Functions
-
-        fileName statePath() const;
-        fileName contactsPath() const;
 
 
 public:

@@ -7,8 +7,6 @@
 #include "stabilityGuard.H"
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
-#include "OFstream.H"
-#include "IFstream.H"
 #include "IOmanip.H"
 #include <chrono>
 #include <cmath>
@@ -23,12 +21,6 @@ namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::fileName Foam::lbmFluid::statePath() const
-{
-    return runTime_.timePath()/name()/"state";
-}
-
 
 Foam::scalar Foam::lbmFluid::referenceSpeed() const
 {
@@ -201,17 +193,6 @@ Foam::lbmFluid::lbmFluid
 )
 :
     solverModule(name, runTime, moduleDict),
-    dict_
-    (
-        IOobject
-        (
-            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
-            runTime.constant(),
-            runTime,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    ),
     acceleration_(dict_.getOrDefault<vector>("acceleration", Zero)),
     maxDensityDeviation_(0.2),
     snapshotInterval_(1000),
@@ -298,7 +279,7 @@ Foam::lbmFluid::lbmFluid
     }
     else
     {
-        Info<< "    initial state: read " << statePath() << " (step "
+        Info<< "    initial state: read " << statePath("state") << " (step "
             << solver_->nSteps() << ")" << nl;
     }
 
@@ -435,51 +416,23 @@ void Foam::lbmFluid::report(Ostream& os) const
 
 bool Foam::lbmFluid::readState()
 {
-    const fileName path(statePath());
-    if (!isFile(path))
+    if (!isFile(statePath("state")))
     {
         return false;
     }
 
-    IFstream is(path, IOstream::BINARY);
-    if (!is.good())
-    {
-        FatalIOErrorInFunction(is)
-            << "Cannot open " << path << exit(FatalIOError);
-    }
-
-    IOobject io("state", runTime_.timeName(), name(), runTime_);
-    if (!io.readHeader(is))
-    {
-        FatalIOErrorInFunction(is)
-            << "No FoamFile header in " << path << exit(FatalIOError);
-    }
-
-    solver_->read(is);
+    readStateFile("state", [&](Istream& is) { solver_->read(is); });
     return true;
 }
 
 
 bool Foam::lbmFluid::writeState() const
 {
-    const fileName path(statePath());
-    mkDir(path.path());
-
-    // Write to a temporary file and rename: an interrupted write never
-    // replaces a good state
-    const fileName tmp(path + ".tmp");
-    {
-        OFstream os(tmp, IOstream::BINARY);
-        IOobject io("state", runTime_.timeName(), name(), runTime_);
-        io.writeHeader(os, "lbmState");
-        solver_->write(os);
-        if (!os.good())
-        {
-            FatalErrorInFunction
-                << "Cannot write " << tmp << exit(FatalError);
-        }
-    }
-    Foam::mv(tmp, path);
+    writeStateFile
+    (
+        "state", "lbmState",
+        [&](Ostream& os) { solver_->write(os); }
+    );
 
     if (vtk_)
     {

@@ -81,7 +81,6 @@ SourceFiles
 #define lbmFluid_H
 
 #include "solverModule.H"
-#include "IOdictionary.H"
 #include "latticeUnits.H"
 #include "latticeDomain.H"
 #include "collisionModel.H"
@@ -101,9 +100,6 @@ class lbmFluid
     public solverModule
 {
     // Private Data
-
-        //- constant/fluidProperties
-        IOdictionary dict_;
 
         //- Unit system
         autoPtr<lbm::latticeUnits> units_;
@@ -146,9 +142,6 @@ class lbmFluid
 
     // Private Member Functions
 
-        //- Path of the state file of the current time
-        fileName statePath() const;
-
         //- Fastest speed the set-up can reach (walls, body force), m/s
         scalar referenceSpeed() const;
 
@@ -189,7 +182,6 @@ public:
 
         // Access
 
-            const IOdictionary& dict() const { return dict_; }
             const lbm::latticeUnits& units() const { return *units_; }
             const lbm::latticeDomain& domain() const { return *domain_; }
             const lbm::lbmSolver& solver() const { return *solver_; }

@@ -5,6 +5,8 @@
 
 #include "solverModule.H"
 #include "inputChecks.H"
+#include "OFstream.H"
+#include "IFstream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -37,6 +39,17 @@ Foam::solverModule::solverModule
     ),
     runTime_(runTime),
     moduleDict_(moduleDict),
+    dict_
+    (
+        IOobject
+        (
+            moduleDict.getOrDefault<word>("dictionary", name + "Properties"),
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
     driver_()
 {}
 
@@ -74,6 +87,68 @@ Foam::autoPtr<Foam::solverModule> Foam::solverModule::New
     }
 
     return cstrIter()(name, runTime, moduleDict);
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::fileName Foam::solverModule::statePath(const word& file) const
+{
+    return runTime_.timePath()/name()/file;
+}
+
+
+void Foam::solverModule::writeStateFile
+(
+    const word& file,
+    const word& className,
+    const std::function<void(Ostream&)>& write
+) const
+{
+    const fileName path(statePath(file));
+    mkDir(path.path());
+
+    const fileName tmp(path + ".tmp");
+    {
+        OFstream os(tmp, IOstream::BINARY);
+        IOobject io(file, runTime_.timeName(), name(), runTime_);
+        io.writeHeader(os, className);
+        write(os);
+        if (!os.good())
+        {
+            FatalErrorInFunction
+                << "Cannot write " << tmp << exit(FatalError);
+        }
+    }
+    Foam::mv(tmp, path);
+}
+
+
+void Foam::solverModule::readStateFile
+(
+    const word& file,
+    const std::function<void(Istream&)>& read,
+    const string& cannotOpen,
+    const string& noHeader
+) const
+{
+    const fileName path(statePath(file));
+
+    IFstream is(path, IOstream::BINARY);
+    if (!is.good())
+    {
+        FatalIOErrorInFunction(is)
+            << cannotOpen.c_str() << path << exit(FatalIOError);
+    }
+
+    IOobject io(file, runTime_.timeName(), name(), runTime_);
+    if (!io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << noHeader.c_str() << path << exit(FatalIOError);
+    }
+
+    read(is);
 }
 
 

@@ -18,6 +18,13 @@ Description
     writeObject() at write times, which writes the module state (restart
     data and visualisation files).
 
+    The base owns what every module repeats: its input dict(), read from
+    constant/<name>Properties (or the file named by 'dictionary'), and its
+    binary state files <time>/<name>/<file>: writeStateFile() writes one
+    into <file>.tmp and renames it, so that an interrupted write never
+    replaces a good state; readStateFile() reads one back, its FoamFile
+    header checked.
+
     One step of the host:
     \verbatim
         ++runTime;
@@ -34,14 +41,16 @@ Usage
         {
             type    fluid;      // optional, defaults to the name
             libs    (LBM);      // libraries to load: LBM or "libLBM.so"
+            dictionary fluidProperties; // optional, in constant/
         }
     }
     \endverbatim
 
     \table
-        Property | Description                           | Required | Default
-        type     | module type registered by a library   | no  | entry name
-        libs     | libraries that register the type      | yes |
+        Property   | Description                      | Required | Default
+        type       | module type registered by a library | no  | entry name
+        libs       | libraries that register the type | yes |
+        dictionary | the module's input, in constant/ | no  | <name>Properties
     \endtable
 
 SourceFiles
@@ -53,9 +62,11 @@ SourceFiles
 #define solverModule_H
 
 #include "regIOobject.H"
+#include "IOdictionary.H"
 #include "Time.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include <functional>
 
 namespace Foam
 {
@@ -78,9 +89,42 @@ protected:
         //- The module entry in controlDict (type, libs, options)
         const dictionary moduleDict_;
 
+        //- The module's input: constant/<name>Properties, or the file
+        //  named by 'dictionary' in the module entry
+        IOdictionary dict_;
+
         //- Name of the module that advances this one (a coupling), or
         //  empty: the host then leaves evolve() to that module
         word driver_;
+
+
+    // Protected Member Functions
+
+        //- Path of a state file of the current time: <time>/<name>/<file>
+        fileName statePath(const word& file) const;
+
+        //- Write the state file <file> of the current time in binary, with
+        //  a FoamFile header of class className: into <file>.tmp, checked,
+        //  then renamed, so that an interrupted write never replaces a good
+        //  state. A fatal error if the stream fails.
+        void writeStateFile
+        (
+            const word& file,
+            const word& className,
+            const std::function<void(Ostream&)>& write
+        ) const;
+
+        //- Read the state file <file> of the current time (binary): open
+        //  it, check its FoamFile header, then read. A FatalIOError
+        //  "<cannotOpen><path>" if it cannot be opened, "<noHeader><path>"
+        //  if it has no header.
+        void readStateFile
+        (
+            const word& file,
+            const std::function<void(Istream&)>& read,
+            const string& cannotOpen = "Cannot open ",
+            const string& noHeader = "No FoamFile header in "
+        ) const;
 
 
 public:
@@ -107,7 +151,8 @@ public:
 
     // Constructors
 
-        //- Construct and register in the Time registry under name
+        //- Construct, register in the Time registry under name and read
+        //  the module's input dictionary
         solverModule
         (
             const word& name,
@@ -161,6 +206,12 @@ public:
         const Time& runTime() const
         {
             return runTime_;
+        }
+
+        //- The module's input dictionary
+        const IOdictionary& dict() const
+        {
+            return dict_;
         }
 
         //- The time step the module wants (s)
