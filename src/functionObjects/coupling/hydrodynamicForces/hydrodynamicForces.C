@@ -19,15 +19,6 @@ namespace functionObjects
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::lbmDemCoupling&
-Foam::functionObjects::hydrodynamicForces::coupling() const
-{
-    return solverModule::lookup<lbmDemCoupling>(time_, moduleName_, name());
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::hydrodynamicForces::hydrodynamicForces
@@ -37,9 +28,8 @@ Foam::functionObjects::hydrodynamicForces::hydrodynamicForces
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    moduleFunctionObject<lbmDemCoupling>(name, runTime),
     writeFile(runTime, name, name, dict, !functionObject::postProcess),
-    moduleName_("coupling"),
     force_(Zero), torque_(Zero), U_(Zero), v_(Zero), omega_(Zero), x_(Zero),
     warnedPostProcess_(false)
 {
@@ -49,7 +39,7 @@ Foam::functionObjects::hydrodynamicForces::hydrodynamicForces
         return;     // nothing to measure, no file (see execute)
     }
     OFstream& os = file();
-    writeHeader(os, "Hydrodynamic forces of module " + moduleName_);
+    writeHeader(os, "Hydrodynamic forces of module " + moduleName());
     writeCommented(os, "Time");
     for (const char* c :
     {
@@ -98,10 +88,8 @@ Foam::vector Foam::functionObjects::hydrodynamicForces::superficialVelocity
 
 bool Foam::functionObjects::hydrodynamicForces::read(const dictionary& dict)
 {
-    timeFunctionObject::read(dict);
+    moduleFunctionObject<lbmDemCoupling>::read(dict);
     writeFile::read(dict);
-    moduleName_ = dict.getOrDefault<word>("module", "coupling");
-    coupling();
     return true;
 }
 
@@ -128,7 +116,7 @@ bool Foam::functionObjects::hydrodynamicForces::execute()
 
 void Foam::functionObjects::hydrodynamicForces::measure()
 {
-    const lbmDemCoupling& c = coupling();
+    const lbmDemCoupling& c = module();
     force_ = sum(c.hydrodynamicForce());
     torque_ = sum(c.hydrodynamicTorque());
     U_ = superficialVelocity(c);

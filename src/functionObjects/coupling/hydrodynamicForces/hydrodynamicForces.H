@@ -57,7 +57,7 @@ SourceFiles
 #ifndef functionObjects_hydrodynamicForces_H
 #define functionObjects_hydrodynamicForces_H
 
-#include "timeFunctionObject.H"
+#include "moduleFunctionObject.H"
 #include "writeFile.H"
 #include "vector.H"
 
@@ -75,12 +75,10 @@ namespace functionObjects
 
 class hydrodynamicForces
 :
-    public timeFunctionObject,
+    public moduleFunctionObject<lbmDemCoupling>,
     public writeFile
 {
     // Private Data
-
-        word moduleName_;
 
         vector force_, torque_, U_, v_, omega_, x_;
 
@@ -89,8 +87,6 @@ class hydrodynamicForces
 
 
     // Private Member Functions
-
-        const lbmDemCoupling& coupling() const;
 
         //- Take the values of the present step
         void measure();

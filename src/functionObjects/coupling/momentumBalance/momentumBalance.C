@@ -19,15 +19,6 @@ namespace functionObjects
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::lbmDemCoupling&
-Foam::functionObjects::momentumBalance::coupling() const
-{
-    return solverModule::lookup<lbmDemCoupling>(time_, moduleName_, name());
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::momentumBalance::momentumBalance
@@ -37,15 +28,14 @@ Foam::functionObjects::momentumBalance::momentumBalance
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    moduleFunctionObject<lbmDemCoupling>(name, runTime),
     writeFile(runTime, name, name, dict),
-    moduleName_("coupling"),
     fluid_(Zero),
     particles_(Zero)
 {
     read(dict);
     OFstream& os = file();
-    writeHeader(os, "Momentum (kg m/s) of module " + moduleName_);
+    writeHeader(os, "Momentum (kg m/s) of module " + moduleName());
     writeCommented(os, "Time");
     for (const char* c :
     {
@@ -63,10 +53,8 @@ Foam::functionObjects::momentumBalance::momentumBalance
 
 bool Foam::functionObjects::momentumBalance::read(const dictionary& dict)
 {
-    timeFunctionObject::read(dict);
+    moduleFunctionObject<lbmDemCoupling>::read(dict);
     writeFile::read(dict);
-    moduleName_ = dict.getOrDefault<word>("module", "coupling");
-    coupling();
     return true;
 }
 
@@ -79,7 +67,7 @@ bool Foam::functionObjects::momentumBalance::execute()
 
 bool Foam::functionObjects::momentumBalance::write()
 {
-    const lbmDemCoupling& c = coupling();
+    const lbmDemCoupling& c = module();
 
     scalarField rho;
     vectorField U;

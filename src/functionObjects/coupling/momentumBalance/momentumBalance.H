@@ -50,7 +50,7 @@ SourceFiles
 #ifndef functionObjects_momentumBalance_H
 #define functionObjects_momentumBalance_H
 
-#include "timeFunctionObject.H"
+#include "moduleFunctionObject.H"
 #include "writeFile.H"
 #include "vector.H"
 
@@ -68,18 +68,12 @@ namespace functionObjects
 
 class momentumBalance
 :
-    public timeFunctionObject,
+    public moduleFunctionObject<lbmDemCoupling>,
     public writeFile
 {
     // Private Data
 
-        word moduleName_;
         vector fluid_, particles_;
-
-
-    // Private Member Functions
-
-        const lbmDemCoupling& coupling() const;
 
 
 public:

@@ -19,14 +19,6 @@ namespace functionObjects
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::lbmDemCoupling& Foam::functionObjects::suspensionStress::coupling() const
-{
-    return solverModule::lookup<lbmDemCoupling>(time_, moduleName_, name());
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::suspensionStress::suspensionStress
@@ -36,18 +28,17 @@ Foam::functionObjects::suspensionStress::suspensionStress
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    moduleFunctionObject<lbmDemCoupling>(name, runTime),
     writeFile(runTime, name, name, dict),
-    moduleName_("coupling"),
     walls_(-1),
     gapDir_(-1),
     gammaDot_(0), etaR_(0), muE_(0), Iv_(0)
 {
     read(dict);
 
-    const lbm::latticeDomain& d = coupling().fluid().domain();
+    const lbm::latticeDomain& d = module().fluid().domain();
     OFstream& os = file();
-    writeHeader(os, "Plate stresses (Pa) of module " + moduleName_);
+    writeHeader(os, "Plate stresses (Pa) of module " + moduleName());
     writeHeader
     (
         os,
@@ -76,11 +67,10 @@ Foam::functionObjects::suspensionStress::suspensionStress
 
 bool Foam::functionObjects::suspensionStress::read(const dictionary& dict)
 {
-    timeFunctionObject::read(dict);
+    moduleFunctionObject<lbmDemCoupling>::read(dict);
     writeFile::read(dict);
-    moduleName_ = dict.getOrDefault<word>("module", "coupling");
 
-    const lbm::latticeDomain& d = coupling().fluid().domain();
+    const lbm::latticeDomain& d = module().fluid().domain();
     for (label dir = 0; dir < 3; ++dir)
     {
         if (d.faceWall(2*dir) >= 0 && d.faceWall(2*dir + 1) >= 0)
@@ -102,7 +92,7 @@ bool Foam::functionObjects::suspensionStress::read(const dictionary& dict)
 
 bool Foam::functionObjects::suspensionStress::execute()
 {
-    const lbmDemCoupling& c = coupling();
+    const lbmDemCoupling& c = module();
     const lbmFluid& fluid = c.fluid();
     const demParticles& particles = c.particles();
     const lbm::latticeDomain& d = fluid.domain();

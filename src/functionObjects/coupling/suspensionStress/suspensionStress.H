@@ -59,7 +59,7 @@ SourceFiles
 #ifndef functionObjects_suspensionStress_H
 #define functionObjects_suspensionStress_H
 
-#include "timeFunctionObject.H"
+#include "moduleFunctionObject.H"
 #include "writeFile.H"
 #include "vector.H"
 #include "FixedList.H"
@@ -78,7 +78,7 @@ namespace functionObjects
 
 class suspensionStress
 :
-    public timeFunctionObject,
+    public moduleFunctionObject<lbmDemCoupling>,
     public writeFile
 {
 public:
@@ -95,8 +95,6 @@ private:
 
     // Private Data
 
-        word moduleName_;
-
         //- Fluid wall index of the bottom and top plate
         FixedList<label, 2> walls_;
 
@@ -106,11 +104,6 @@ private:
         //- The last evaluation
         FixedList<parts, 2> plates_;
         scalar gammaDot_, etaR_, muE_, Iv_;
-
-
-    // Private Member Functions
-
-        const lbmDemCoupling& coupling() const;
 
 
 public:

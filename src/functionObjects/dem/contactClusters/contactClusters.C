@@ -23,7 +23,7 @@ namespace functionObjects
 
 void Foam::functionObjects::contactClusters::writeFileHeader(Ostream& os) const
 {
-    writeHeader(os, "Contact clusters of module " + moduleName_);
+    writeHeader(os, "Contact clusters of module " + moduleName());
     writeHeader
     (
         os,
@@ -105,7 +105,7 @@ Foam::labelList Foam::functionObjects::contactClusters::clusterSizes
 
 Foam::scalarList Foam::functionObjects::contactClusters::sample() const
 {
-    const dem::demSolver& s = particles().solver();
+    const dem::demSolver& s = module().solver();
     const label n = s.cloud().size();
 
     DynamicList<labelPair> pairs;

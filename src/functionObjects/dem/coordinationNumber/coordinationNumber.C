@@ -26,7 +26,7 @@ void Foam::functionObjects::coordinationNumber::writeFileHeader
     Ostream& os
 ) const
 {
-    writeHeader(os, "Coordination number of module " + moduleName_);
+    writeHeader(os, "Coordination number of module " + moduleName());
     writeHeader
     (
         os,
@@ -62,7 +62,7 @@ Foam::functionObjects::coordinationNumber::coordinationNumber
 
 Foam::scalarList Foam::functionObjects::coordinationNumber::sample() const
 {
-    const dem::demSolver& s = particles().solver();
+    const dem::demSolver& s = module().solver();
     const label n = s.cloud().size();
 
     DynamicList<labelPair> pairs;

@@ -19,13 +19,6 @@ namespace functionObjects
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
-const Foam::demParticles&
-Foam::functionObjects::demFunctionObject::particles() const
-{
-    return solverModule::lookup<demParticles>(time_, moduleName_, name());
-}
-
-
 Foam::Ostream& Foam::functionObjects::demFunctionObject::startLine()
 {
     if (!headerDone_)
@@ -105,9 +98,8 @@ Foam::functionObjects::demFunctionObject::demFunctionObject
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    moduleFunctionObject<demParticles>(name, runTime),
     writeFile(runTime, name, name, dict),
-    moduleName_("particles"),
     headerDone_(false),
     sum_(),
     nSum_(0)
@@ -118,10 +110,8 @@ Foam::functionObjects::demFunctionObject::demFunctionObject
 
 bool Foam::functionObjects::demFunctionObject::read(const dictionary& dict)
 {
-    timeFunctionObject::read(dict);
+    moduleFunctionObject<demParticles>::read(dict);
     writeFile::read(dict);
-    moduleName_ = dict.getOrDefault<word>("module", "particles");
-    particles();
     return true;
 }
 

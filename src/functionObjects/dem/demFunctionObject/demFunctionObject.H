@@ -8,7 +8,7 @@ Class
 Description
     Base of the function objects of the particle module: finds the module
     (type \c particles) in the Time registry, by the name given in 'module'
-    (default \c particles), and owns the .dat file
+    (default \c particles; see moduleFunctionObject), and owns the .dat file
     postProcessing/<name>/<startTime>/<name>.dat.
 
     Derived classes give the header line and the values of a step; the
@@ -24,7 +24,7 @@ SourceFiles
 #ifndef functionObjects_demFunctionObject_H
 #define functionObjects_demFunctionObject_H
 
-#include "timeFunctionObject.H"
+#include "moduleFunctionObject.H"
 #include "writeFile.H"
 #include "scalarList.H"
 #include "wordList.H"
@@ -43,15 +43,12 @@ namespace functionObjects
 
 class demFunctionObject
 :
-    public timeFunctionObject,
+    public moduleFunctionObject<demParticles>,
     public writeFile
 {
 protected:
 
     // Protected Data
-
-        //- Name of the particle module
-        word moduleName_;
 
         //- Header written
         bool headerDone_;
@@ -62,9 +59,6 @@ protected:
 
 
     // Protected Member Functions
-
-        //- The particle module (fatal error if the case runs none)
-        const demParticles& particles() const;
 
         //- Write the header of the .dat file
         virtual void writeFileHeader(Ostream& os) const = 0;

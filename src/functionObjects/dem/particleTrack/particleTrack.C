@@ -24,7 +24,7 @@ namespace functionObjects
 
 void Foam::functionObjects::particleTrack::writeFileHeader(Ostream& os) const
 {
-    writeHeader(os, "Particles of module " + moduleName_ + " (SI units)");
+    writeHeader(os, "Particles of module " + moduleName() + " (SI units)");
     writeCommented(os, "Time");
     for (const label id : ids_)
     {
@@ -61,7 +61,7 @@ bool Foam::functionObjects::particleTrack::read(const dictionary& dict)
 {
     demFunctionObject::read(dict);
     ids_ = inputChecks::get<labelList>(dict, "ids", "Particle ids to track");
-    const label n = particles().cloud().size();
+    const label n = module().cloud().size();
     for (const label id : ids_)
     {
         if (id < 0 || id >= n)
@@ -80,7 +80,7 @@ bool Foam::functionObjects::particleTrack::read(const dictionary& dict)
 
 Foam::scalarList Foam::functionObjects::particleTrack::sample() const
 {
-    const dem::particleCloud& c = particles().cloud();
+    const dem::particleCloud& c = module().cloud();
 
     labelList at(c.size());
     forAll(c.id, i)

@@ -23,8 +23,12 @@ namespace functionObjects
 
 void Foam::functionObjects::plateStress::writeFileHeader(Ostream& os) const
 {
-    const boxDomain& d = particles().domain();
-    writeHeader(os, "Contact stress on the walls of module " + moduleName_ + " (Pa)");
+    const boxDomain& d = module().domain();
+    writeHeader
+    (
+        os,
+        "Contact stress on the walls of module " + moduleName() + " (Pa)"
+    );
     writeHeader
     (
         os,
@@ -66,7 +70,7 @@ bool Foam::functionObjects::plateStress::read(const dictionary& dict)
 {
     demFunctionObject::read(dict);
 
-    const boxDomain& d = particles().domain();
+    const boxDomain& d = module().domain();
     if (dict.found("walls"))
     {
         const wordList names(dict.get<wordList>("walls"));
@@ -83,7 +87,7 @@ bool Foam::functionObjects::plateStress::read(const dictionary& dict)
                 }
                 FatalIOErrorInFunction(dict)
                     << "Unknown wall " << names[i] << " in 'walls'" << nl
-                    << "    Walls of module " << moduleName_ << ": " << valid
+                    << "    Walls of module " << moduleName() << ": " << valid
                     << exit(FatalIOError);
             }
         }
@@ -99,7 +103,7 @@ bool Foam::functionObjects::plateStress::read(const dictionary& dict)
 
 Foam::scalarList Foam::functionObjects::plateStress::sample() const
 {
-    const demParticles& p = particles();
+    const demParticles& p = module();
     const boxDomain& d = p.domain();
 
     scalarList values(4*walls_.size());
@@ -126,7 +130,7 @@ Foam::scalarList Foam::functionObjects::plateStress::sample() const
 
 bool Foam::functionObjects::plateStress::write()
 {
-    const boxDomain& d = particles().domain();
+    const boxDomain& d = module().domain();
     wordList names;
     for (const label wi : walls_)
     {

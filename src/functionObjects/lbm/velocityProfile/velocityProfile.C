@@ -21,14 +21,6 @@ namespace functionObjects
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::lbmFluid& Foam::functionObjects::velocityProfile::fluid() const
-{
-    return solverModule::lookup<lbmFluid>(time_, moduleName_, name());
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::velocityProfile::velocityProfile
@@ -38,9 +30,8 @@ Foam::functionObjects::velocityProfile::velocityProfile
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    moduleFunctionObject<lbmFluid>(name, runTime),
     writeFile(runTime, name, name, false),
-    moduleName_("fluid"),
     dir_(2)
 {
     read(dict);
@@ -51,10 +42,9 @@ Foam::functionObjects::velocityProfile::velocityProfile
 
 bool Foam::functionObjects::velocityProfile::read(const dictionary& dict)
 {
-    timeFunctionObject::read(dict);
+    moduleFunctionObject<lbmFluid>::read(dict);
     writeFile::read(dict);
 
-    moduleName_ = dict.getOrDefault<word>("module", "fluid");
     dir_ = direction
     (
         wordList({"x", "y", "z"}).find
@@ -62,7 +52,6 @@ bool Foam::functionObjects::velocityProfile::read(const dictionary& dict)
             inputChecks::getChoice(dict, "direction", {"x", "y", "z"}, "z")
         )
     );
-    fluid();
     return true;
 }
 
@@ -74,7 +63,7 @@ void Foam::functionObjects::velocityProfile::profile
     scalarField& rho
 ) const
 {
-    const lbmFluid& f = fluid();
+    const lbmFluid& f = module();
     const labelVector& n = f.domain().n();
 
     scalarField rhoCells;
@@ -129,7 +118,7 @@ bool Foam::functionObjects::velocityProfile::write()
     os.precision(writePrecision_);
 
     const word axis(wordList({"x", "y", "z"})[dir_]);
-    os  << "# Plane-averaged fluid velocity, module " << moduleName_
+    os  << "# Plane-averaged fluid velocity, module " << moduleName()
         << ", time " << time_.timeName() << nl
         << "# " << axis << " (m)\tUx (m/s)\tUy (m/s)\tUz (m/s)\trho (kg/m^3)"
         << nl;

@@ -47,7 +47,7 @@ SourceFiles
 #ifndef functionObjects_velocityProfile_H
 #define functionObjects_velocityProfile_H
 
-#include "timeFunctionObject.H"
+#include "moduleFunctionObject.H"
 #include "writeFile.H"
 #include "vectorField.H"
 
@@ -65,20 +65,13 @@ namespace functionObjects
 
 class velocityProfile
 :
-    public timeFunctionObject,
+    public moduleFunctionObject<lbmFluid>,
     public writeFile
 {
     // Private Data
 
-        word moduleName_;
-
         //- Height direction (0, 1, 2)
         direction dir_;
-
-
-    // Private Member Functions
-
-        const lbmFluid& fluid() const;
 
 
 public:

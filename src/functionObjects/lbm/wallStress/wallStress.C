@@ -21,16 +21,10 @@ namespace functionObjects
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-const Foam::lbmFluid& Foam::functionObjects::wallStress::fluid() const
-{
-    return solverModule::lookup<lbmFluid>(time_, moduleName_, name());
-}
-
-
 void Foam::functionObjects::wallStress::writeFileHeader(Ostream& os) const
 {
-    const lbmFluid& f = fluid();
-    writeHeader(os, "Wall stress of module " + moduleName_ + " (Pa)");
+    const lbmFluid& f = module();
+    writeHeader(os, "Wall stress of module " + moduleName() + " (Pa)");
     writeHeader
     (
         os,
@@ -59,9 +53,8 @@ Foam::functionObjects::wallStress::wallStress
     const dictionary& dict
 )
 :
-    timeFunctionObject(name, runTime),
+    moduleFunctionObject<lbmFluid>(name, runTime),
     writeFile(runTime, name, name, dict),
-    moduleName_("fluid"),
     walls_(),
     tangential_(),
     normal_()
@@ -75,11 +68,10 @@ Foam::functionObjects::wallStress::wallStress
 
 bool Foam::functionObjects::wallStress::read(const dictionary& dict)
 {
-    timeFunctionObject::read(dict);
+    moduleFunctionObject<lbmFluid>::read(dict);
     writeFile::read(dict);
 
-    moduleName_ = dict.getOrDefault<word>("module", "fluid");
-    const lbmFluid& f = fluid();
+    const lbmFluid& f = module();
 
     const auto& all = f.domain().walls();
     if (dict.found("walls"))
@@ -98,7 +90,7 @@ bool Foam::functionObjects::wallStress::read(const dictionary& dict)
                 }
                 FatalIOErrorInFunction(dict)
                     << "Unknown wall " << names[i] << " in 'walls'" << nl
-                    << "    Walls of module " << moduleName_ << ": " << valid
+                    << "    Walls of module " << moduleName() << ": " << valid
                     << exit(FatalIOError);
             }
         }
@@ -117,7 +109,7 @@ bool Foam::functionObjects::wallStress::read(const dictionary& dict)
 
 bool Foam::functionObjects::wallStress::execute()
 {
-    const lbmFluid& f = fluid();
+    const lbmFluid& f = module();
 
     forAll(walls_, i)
     {
@@ -139,7 +131,7 @@ bool Foam::functionObjects::wallStress::execute()
 
 bool Foam::functionObjects::wallStress::write()
 {
-    const lbmFluid& f = fluid();
+    const lbmFluid& f = module();
 
     if (log)
     {

@@ -59,7 +59,7 @@ SourceFiles
 #ifndef functionObjects_wallStress_H
 #define functionObjects_wallStress_H
 
-#include "timeFunctionObject.H"
+#include "moduleFunctionObject.H"
 #include "writeFile.H"
 #include "vector.H"
 
@@ -77,13 +77,10 @@ namespace functionObjects
 
 class wallStress
 :
-    public timeFunctionObject,
+    public moduleFunctionObject<lbmFluid>,
     public writeFile
 {
     // Private Data
-
-        //- Name of the fluid module
-        word moduleName_;
 
         //- Walls reported (indices into the fluid's walls)
         labelList walls_;
@@ -94,8 +91,6 @@ class wallStress
 
 
     // Private Member Functions
-
-        const lbmFluid& fluid() const;
 
         void writeFileHeader(Ostream& os) const;
 
