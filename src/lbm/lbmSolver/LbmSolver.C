@@ -33,23 +33,209 @@ void Foam::lbm::LbmSolver<L, Real>::setGrid()
 
 
 template<class L, class Real>
-void Foam::lbm::LbmSolver<L, Real>::setLinks()
+bool Foam::lbm::LbmSolver<L, Real>::inBox(const int c[3]) const
+{
+    const labelVector& n = domain_.n();
+    return
+        c[0] >= 0 && c[0] < n.x()
+     && c[1] >= 0 && c[1] < n.y()
+     && c[2] >= 0 && c[2] < n.z();
+}
+
+
+template<class L, class Real>
+Foam::label Foam::lbm::LbmSolver<L, Real>::ghostImage
+(
+    const int g[3],
+    int img[3]
+) const
 {
     const labelVector& n = domain_.n();
     const FixedList<bool, 3>& periodic = domain_.periodic();
-    const std::ptrdiff_t bs = grid_.blockSize;
 
-    // Single links first (sorted and merged into runs at the end)
-    std::vector<std::pair<std::ptrdiff_t, std::ptrdiff_t>> periodicLinks;
-    List<std::vector<wallRun>> wallLinks(domain_.walls().size());
-
-    auto inside = [&](const int c[3])
+    label face = -1;
+    for (int d = 0; d < 3; ++d)
     {
-        return
-            c[0] >= 0 && c[0] < n.x()
-         && c[1] >= 0 && c[1] < n.y()
-         && c[2] >= 0 && c[2] < n.z();
+        img[d] = g[d];
+        if (g[d] >= 0 && g[d] < n[d])
+        {
+            continue;
+        }
+        if (periodic[d])
+        {
+            img[d] = (g[d] + n[d]) % n[d];
+        }
+        else if (face < 0)
+        {
+            face = 2*d + (g[d] < 0 ? 0 : 1);
+        }
+    }
+    return face;
+}
+
+
+template<class L, class Real>
+typename Foam::lbm::LbmSolver<L, Real>::wallRun
+Foam::lbm::LbmSolver<L, Real>::wallLink
+(
+    const int i,
+    const int xi[3],
+    const std::ptrdiff_t ghost,
+    const label wi
+) const
+{
+    const std::ptrdiff_t bs = grid_.blockSize;
+    const vector& uw = wallU_[wi];
+    const scalar cu =
+        L::c[i][0]*uw.x()
+      + L::c[i][1]*uw.y()
+      + L::c[i][2]*uw.z();
+
+    return wallRun
+    {
+        i*bs + grid_.index(xi[0], xi[1], xi[2]),
+        opposite(i)*bs + ghost,
+        1,
+        Real(6*L::w[i]*cu),
+        i
     };
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::addGhostLinks
+(
+    const int g[3],
+    std::vector<periodicLink>& periodicLinks,
+    List<std::vector<wallRun>>& wallLinks
+) const
+{
+    int img[3];
+    const label face = ghostImage(g, img);
+    const std::ptrdiff_t bs = grid_.blockSize;
+    const std::ptrdiff_t gIdx = grid_.index(g[0], g[1], g[2]);
+
+    for (int i = 1; i < L::Q; ++i)
+    {
+        const int xi[3] =
+        {
+            g[0] + L::c[i][0], g[1] + L::c[i][1], g[2] + L::c[i][2]
+        };
+        if (!inBox(xi))
+        {
+            continue;
+        }
+
+        if (face < 0)
+        {
+            const int io = opposite(i);
+            periodicLinks.push_back
+            ({
+                io*bs + gIdx,
+                io*bs + grid_.index(img[0], img[1], img[2])
+            });
+        }
+        else
+        {
+            const label wi = domain_.faceWall(face);
+            wallLinks[wi].push_back(wallLink(i, xi, gIdx, wi));
+        }
+    }
+}
+
+
+template<class L, class Real>
+std::vector<typename Foam::lbm::LbmSolver<L, Real>::periodicRun>
+Foam::lbm::LbmSolver<L, Real>::mergePeriodicLinks
+(
+    std::vector<periodicLink> links
+)
+{
+    // Runs of equally spaced addresses with one shift from image to ghost
+    // (rows of a ghost plane, and the ghost columns of a periodic x, one
+    // row apart): the passes then stream through memory. Grouped by the
+    // shift, in address order within a group
+    std::sort
+    (
+        links.begin(),
+        links.end(),
+        [](const periodicLink& a, const periodicLink& b)
+        {
+            const std::ptrdiff_t sa = a.first - a.second;
+            const std::ptrdiff_t sb = b.first - b.second;
+            return sa < sb || (sa == sb && a.first < b.first);
+        }
+    );
+
+    std::vector<periodicRun> runs;
+    for (const periodicLink& lk : links)
+    {
+        if (runs.size())
+        {
+            // A second link sets the spacing of a run, later ones keep it
+            periodicRun& r = runs.back();
+            const std::ptrdiff_t step = lk.first - r.ghost;
+            const bool sameShift =
+                (lk.first - lk.second == r.ghost - r.image);
+            if (sameShift && (r.length == 1 || step == r.length*r.stride))
+            {
+                if (r.length == 1)
+                {
+                    r.stride = step;
+                }
+                ++r.length;
+                continue;
+            }
+        }
+        runs.push_back({lk.first, lk.second, 1, 1});
+    }
+    return runs;
+}
+
+
+template<class L, class Real>
+std::vector<typename Foam::lbm::LbmSolver<L, Real>::wallRun>
+Foam::lbm::LbmSolver<L, Real>::mergeWallLinks(std::vector<wallRun> links)
+{
+    // In address order, links of one direction and term into consecutive
+    // cells from consecutive ghosts (a ghost row) become one run
+    std::sort
+    (
+        links.begin(), links.end(),
+        [](const wallRun& a, const wallRun& b) { return a.in < b.in; }
+    );
+
+    std::vector<wallRun> runs;
+    for (const wallRun& lk : links)
+    {
+        if
+        (
+            runs.size()
+         && lk.dir == runs.back().dir
+         && lk.term == runs.back().term
+         && lk.in == runs.back().in + runs.back().length
+         && lk.ghost == runs.back().ghost + runs.back().length
+        )
+        {
+            ++runs.back().length;
+        }
+        else
+        {
+            runs.push_back(lk);
+        }
+    }
+    return runs;
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::setLinks()
+{
+    const labelVector& n = domain_.n();
+
+    // Single links of every ghost cell first, merged into runs below
+    std::vector<periodicLink> periodicLinks;
+    List<std::vector<wallRun>> wallLinks(domain_.walls().size());
 
     for (int z = -1; z <= n.z(); ++z)
     {
@@ -58,147 +244,20 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
             for (int x = -1; x <= n.x(); ++x)
             {
                 const int g[3] = {x, y, z};
-                if (inside(g))
+                if (!inBox(g))
                 {
-                    continue;
-                }
-
-                for (int i = 1; i < L::Q; ++i)
-                {
-                    const int xi[3] =
-                    {
-                        x + L::c[i][0], y + L::c[i][1], z + L::c[i][2]
-                    };
-                    if (!inside(xi))
-                    {
-                        continue;
-                    }
-
-                    // Periodic image of the ghost
-                    int img[3] = {x, y, z};
-                    label face = -1;
-                    for (int d = 0; d < 3; ++d)
-                    {
-                        if (img[d] < 0 || img[d] >= n[d])
-                        {
-                            if (periodic[d])
-                            {
-                                img[d] = (img[d] + n[d]) % n[d];
-                            }
-                            else if (face < 0)
-                            {
-                                face = 2*d + (img[d] < 0 ? 0 : 1);
-                            }
-                        }
-                    }
-
-                    const int io = opposite(i);
-                    const std::ptrdiff_t gIdx = grid_.index(x, y, z);
-
-                    if (face < 0)
-                    {
-                        periodicLinks.push_back
-                        ({
-                            io*bs + gIdx,
-                            io*bs + grid_.index(img[0], img[1], img[2])
-                        });
-                    }
-                    else
-                    {
-                        const label wi = domain_.faceWall(face);
-                        const vector& uw = wallU_[wi];
-                        const scalar cu =
-                            L::c[i][0]*uw.x()
-                          + L::c[i][1]*uw.y()
-                          + L::c[i][2]*uw.z();
-
-                        wallLinks[wi].push_back
-                        (
-                            wallRun
-                            {
-                                i*bs + grid_.index(xi[0], xi[1], xi[2]),
-                                io*bs + gIdx,
-                                1,
-                                Real(6*L::w[i]*cu),
-                                i
-                            }
-                        );
-                    }
+                    addGhostLinks(g, periodicLinks, wallLinks);
                 }
             }
         }
     }
 
-    // Runs of equally spaced addresses with one shift from image to ghost
-    // (rows of a ghost plane, and the ghost columns of a periodic x, one
-    // row apart): the passes then stream through memory. Grouped by the
-    // shift, in address order within a group
-    std::sort
-    (
-        periodicLinks.begin(),
-        periodicLinks.end(),
-        [](const std::pair<std::ptrdiff_t, std::ptrdiff_t>& a,
-           const std::pair<std::ptrdiff_t, std::ptrdiff_t>& b)
-        {
-            const std::ptrdiff_t sa = a.first - a.second;
-            const std::ptrdiff_t sb = b.first - b.second;
-            return sa < sb || (sa == sb && a.first < b.first);
-        }
-    );
-    periodicRuns_.clear();
-    for (const auto& lk : periodicLinks)
-    {
-        if (periodicRuns_.size())
-        {
-            periodicRun& r = periodicRuns_.back();
-            const std::ptrdiff_t step = lk.first - r.ghost;
-            if (lk.first - lk.second == r.ghost - r.image)
-            {
-                if (r.length == 1)
-                {
-                    r.stride = step;
-                    ++r.length;
-                    continue;
-                }
-                if (step == r.length*r.stride)
-                {
-                    ++r.length;
-                    continue;
-                }
-            }
-        }
-        periodicRuns_.push_back({lk.first, lk.second, 1, 1});
-    }
+    periodicRuns_ = mergePeriodicLinks(std::move(periodicLinks));
 
     wallRuns_.setSize(wallLinks.size());
     forAll(wallLinks, wi)
     {
-        std::vector<wallRun>& links = wallLinks[wi];
-        std::sort
-        (
-            links.begin(), links.end(),
-            [](const wallRun& a, const wallRun& b) { return a.in < b.in; }
-        );
-        std::vector<wallRun>& runs = wallRuns_[wi];
-        runs.clear();
-        for (const wallRun& lk : links)
-        {
-            if
-            (
-                runs.size()
-             && lk.dir == runs.back().dir
-             && lk.term == runs.back().term
-             && lk.in == runs.back().in + runs.back().length
-             && lk.ghost == runs.back().ghost + runs.back().length
-            )
-            {
-                ++runs.back().length;
-            }
-            else
-            {
-                runs.push_back(lk);
-            }
-        }
+        wallRuns_[wi] = mergeWallLinks(std::move(wallLinks[wi]));
     }
 }
 

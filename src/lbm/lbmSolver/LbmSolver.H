@@ -34,6 +34,7 @@ SourceFiles
 #include "lbmSolver.H"
 #include "alignedArray.H"
 #include <vector>
+#include <utility>
 
 namespace Foam
 {
@@ -88,6 +89,10 @@ class LbmSolver
         //- Force on each wall in the last step
         List<vector> wallForces_;
 
+        //- A periodic link: the ghost slot and the slot of its image
+        //  (slot-resolved indices)
+        typedef std::pair<std::ptrdiff_t, std::ptrdiff_t> periodicLink;
+
         //- Periodic links in runs of equally spaced slots: ghost and image
         //  (slot-resolved indices) of the first, the run length and the
         //  spacing (1 along a ghost row, one row along a ghost column of
@@ -123,6 +128,46 @@ class LbmSolver
 
         //- Build the boundary links and merge them into runs
         void setLinks();
+
+        //- True if c is a cell of the box, false for a ghost
+        bool inBox(const int c[3]) const;
+
+        //- The periodic image img of ghost cell g, and the wall face it
+        //  lies beyond (of its first non-periodic direction out of the
+        //  box), or -1 if img is a cell of the box
+        label ghostImage(const int g[3], int img[3]) const;
+
+        //- The bounce-back link of population i that enters cell xi from
+        //  the ghost of index ghost, at wall wi (a run of length 1)
+        wallRun wallLink
+        (
+            const int i,
+            const int xi[3],
+            const std::ptrdiff_t ghost,
+            const label wi
+        ) const;
+
+        //- Append the links of ghost cell g: each population streaming
+        //  from g into the box comes from g's periodic image, or, beyond
+        //  a wall, bounces back there
+        void addGhostLinks
+        (
+            const int g[3],
+            std::vector<periodicLink>& periodicLinks,
+            List<std::vector<wallRun>>& wallLinks
+        ) const;
+
+        //- Sort the periodic links and merge them into runs
+        static std::vector<periodicRun> mergePeriodicLinks
+        (
+            std::vector<periodicLink> links
+        );
+
+        //- Sort the links of one wall and merge them into runs
+        static std::vector<wallRun> mergeWallLinks
+        (
+            std::vector<wallRun> links
+        );
 
         //- Boundary pass after an even step (fill) or odd step (fix)
         template<bool Fill>
