@@ -86,54 +86,37 @@ bool Foam::lbmFluid::stateIsGood(labelVector& badCell) const
 
 void Foam::lbmFluid::watchdogFail(const word& reason)
 {
-    const label failStep = solver_->nSteps();
-    const scalar failTime = runTime_.value();
-
     labelVector cell;
     stateIsGood(cell);
 
-    OStringStream where;
+    OStringStream os;
+    os  << "Watchdog: " << reason.c_str();
     if (cell.x() >= 0)
     {
-        where
-            << " at cell " << cell << " (centre "
+        os  << " at cell " << cell << " (centre "
             << units_->dx()*(vector(cell) + vector::one*0.5) << " m)";
     }
-
-    fileName written;
-    if (solver_->snapshotSteps() >= 0)
-    {
-        // Write it as a regular time directory (uniform/time included), so
-        // that startFrom latestTime continues from it
-        solver_->restoreSnapshot();
-        runTime_.setTime(snapshotTime_, snapshotIndex_);
-        runTime_.writeNow();
-        written = runTime_.timePath();
-    }
-
-    FatalErrorInFunction
-        << "Watchdog: " << reason.c_str() << where.str().c_str()
-        << " at step " << failStep << " (t = " << failTime << " s)." << nl
+    os  << " at step " << solver_->nSteps() << " (t = " << runTime_.value()
+        << " s)." << nl
         << "    Density allowed: |rho/rho0 - 1| <= " << maxDensityDeviation_
-        << " (watchdog/maxDensityDeviation)" << nl;
-
-    if (written.size())
-    {
-        FatalError
-            << "    The last state that passed the check (t = "
-            << snapshotTime_ << " s) is written to " << written << nl;
-    }
-    else
-    {
-        FatalError
-            << "    No state passed a check yet (watchdog/snapshotInterval)"
-            << nl;
-    }
-
-    FatalError
+        << " (watchdog/maxDensityDeviation)" << nl
         << "    Lower the Mach number (smaller deltaT or Ma), raise tau,"
-        << " or use TRT with magic 0.25 (most stable)" << nl
-        << exit(FatalError);
+        << " or use TRT with magic 0.25 (most stable)";
+    stopAtLastGoodState(os.str());
+}
+
+
+Foam::string Foam::lbmFluid::checkState() const
+{
+    labelVector bad;
+    if (stateIsGood(bad))
+    {
+        return string();
+    }
+    OStringStream os;
+    os  << "density excursion or non-finite density at cell " << bad
+        << " (|rho/rho0 - 1| > " << maxDensityDeviation_ << ")";
+    return os.str();
 }
 
 
@@ -197,8 +180,6 @@ Foam::lbmFluid::lbmFluid
     maxDensityDeviation_(0.2),
     snapshotInterval_(1000),
     checkInterval_(10),
-    snapshotTime_(runTime.value()),
-    snapshotIndex_(runTime.timeIndex()),
     writeVTK_(dict_.getOrDefault<bool>("writeVTK", true)),
     kernelSeconds_(0),
     reportSteps_(0)
@@ -304,10 +285,6 @@ Foam::lbmFluid::lbmFluid
         );
     }
 
-    if (snapshotInterval_ > 0)
-    {
-        solver_->snapshot();
-    }
 }
 
 
@@ -371,18 +348,6 @@ void Foam::lbmFluid::evolve()
         os  << "density excursion, rho/rho0 in [" << s.rhoMin << ", "
             << s.rhoMax << "]";
         watchdogFail(os.str());
-    }
-
-    if (snapshotInterval_ > 0 && solver_->nSteps() % snapshotInterval_ == 0)
-    {
-        labelVector bad;
-        if (!stateIsGood(bad))
-        {
-            watchdogFail("density excursion or non-finite density, found in the state to snapshot");
-        }
-        solver_->snapshot();
-        snapshotTime_ = runTime_.value();
-        snapshotIndex_ = runTime_.timeIndex();
     }
 }
 

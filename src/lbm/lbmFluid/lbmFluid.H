@@ -17,8 +17,9 @@ Description
     Set-ups outside the stability envelope (stabilityGuard) stop before
     the first step. During the run a watchdog stops on a NaN or a density
     excursion (checked every checkInterval steps, as part of the kernel),
-    writes the last state that passed its check (a snapshot taken every
-    snapshotInterval steps) and names the cell and step.
+    names the cell and step, and writes the last state of every module that
+    passed the checks (snapshots taken together every snapshotInterval
+    steps, see solverModuleList), never over the start time's inputs.
 
     Output at write times: the restart state (time/fluid/state, binary,
     exact: a split run ends bitwise identical to an unsplit one) and,
@@ -123,9 +124,6 @@ class lbmFluid
             label snapshotInterval_;
             label checkInterval_;
 
-            //- Time value and index of the snapshot
-            scalar snapshotTime_;
-            label snapshotIndex_;
 
 
         // Output
@@ -148,8 +146,8 @@ class lbmFluid
         //- Print the set-up in SI and lattice units
         void printSetup() const;
 
-        //- Stop: write the snapshot and explain
-        void watchdogFail(const word& reason);
+        //- Stop at the last good state of every module, and explain
+        [[noreturn]] void watchdogFail(const word& reason);
 
         //- Check the current state cell by cell (snapshots, start)
         bool stateIsGood(labelVector& badCell) const;
@@ -206,6 +204,14 @@ public:
             virtual void report(Ostream& os) const;
             virtual bool readState();
             virtual bool writeState() const;
+
+            virtual label snapshotInterval() const
+            {
+                return snapshotInterval_;
+            }
+            virtual string checkState() const;
+            virtual void snapshot() { solver_->snapshot(); }
+            virtual void restoreSnapshot() { solver_->restoreSnapshot(); }
 };
 
 

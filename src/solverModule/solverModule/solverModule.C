@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solverModule.H"
+#include "solverModuleList.H"
 #include "inputChecks.H"
 #include "OFstream.H"
 #include "IFstream.H"
@@ -163,6 +164,17 @@ bool Foam::solverModule::writeObject
 ) const
 {
     return writeState();
+}
+
+
+void Foam::solverModule::stopAtLastGoodState(const string& message)
+{
+    if (solverModuleList::active())
+    {
+        solverModuleList::active()->stopAtLastGoodState(message);
+    }
+    FatalErrorInFunction << message.c_str() << exit(FatalError);
+    std::abort();
 }
 
 

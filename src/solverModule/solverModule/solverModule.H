@@ -247,6 +247,39 @@ public:
         virtual void end()
         {}
 
+        // The watchdog (orchestrated by solverModuleList: every module's
+        // snapshot is taken at the same step, after all passed checkState)
+
+            //- Steps between snapshots the module asks for (0: none)
+            virtual label snapshotInterval() const
+            {
+                return 0;
+            }
+
+            //- What is wrong with the current state, empty if nothing
+            virtual string checkState() const
+            {
+                return string();
+            }
+
+            //- Keep a copy of the current state
+            virtual void snapshot()
+            {}
+
+            //- Go back to the copy kept by snapshot()
+            virtual void restoreSnapshot()
+            {}
+
+            //- Stop the run (fatal error with message, the reason and the
+            //  fix): every module goes back to the snapshot of the last
+            //  step at which all passed their checks, written as a time
+            //  directory unless it is the start time, whose inputs are
+            //  left as they were, so that the case reruns as it is
+            [[noreturn]] static void stopAtLastGoodState
+            (
+                const string& message
+            );
+
         //- Hand the stepping of this module to another (a coupling that
         //  orders the steps of the modules it couples)
         void setDriver(const word& driverName)

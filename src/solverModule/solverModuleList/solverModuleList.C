@@ -78,6 +78,11 @@ extern "C" void onInterrupt(int sig)
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+Foam::solverModuleList* Foam::solverModuleList::active_ = nullptr;
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::solverModuleList::loadLibraries
@@ -226,7 +231,10 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
     clock_(),
     startIndex_(runTime.timeIndex()),
     checkedFunctionObjects_(false),
-    timeOrigin_(0)
+    timeOrigin_(0),
+    snapshotInterval_(0),
+    snapshotTime_(runTime.value()),
+    snapshotIndex_(runTime.timeIndex())
 {
     const dictionary& controlDict = runTime.controlDict();
     const dictionary* modulesDict = controlDict.findDict("modules");
@@ -271,6 +279,20 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
         timeOrigin_ = 0;
     }
 
+    // The watchdog's snapshots: as often as the most demanding module asks,
+    // the first of the start state
+    for (const solverModule& m : modules_)
+    {
+        const label n = m.snapshotInterval();
+        if (n > 0)
+        {
+            snapshotInterval_ =
+                snapshotInterval_ > 0 ? min(snapshotInterval_, n) : n;
+        }
+    }
+    active_ = this;
+    snapshot();
+
     // Write the state and stop on Ctrl-C or a kill, instead of losing it
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
@@ -308,6 +330,77 @@ void Foam::solverModuleList::evolve()
             m.evolve();
         }
     }
+
+    const label steps = runTime_.timeIndex() - startIndex_;
+    if (snapshotInterval_ > 0 && steps % snapshotInterval_ == 0)
+    {
+        snapshot();
+    }
+}
+
+
+void Foam::solverModuleList::snapshot()
+{
+    if (snapshotInterval_ <= 0)
+    {
+        return;
+    }
+    for (const solverModule& m : modules_)
+    {
+        const string problem(m.checkState());
+        if (!problem.empty())
+        {
+            stopAtLastGoodState
+            (
+                "Watchdog: " + problem + ", found in the state to snapshot"
+                " (module " + m.name() + ")"
+            );
+        }
+    }
+    for (solverModule& m : modules_)
+    {
+        m.snapshot();
+    }
+    snapshotTime_ = runTime_.value();
+    snapshotIndex_ = runTime_.timeIndex();
+}
+
+
+void Foam::solverModuleList::stopAtLastGoodState(const string& message)
+{
+    fileName written;
+    if (snapshotInterval_ > 0 && snapshotIndex_ != startIndex_)
+    {
+        // Every module at the same step, as a regular time directory
+        // (uniform/time included), so that startFrom latestTime continues
+        // from it
+        for (solverModule& m : modules_)
+        {
+            m.restoreSnapshot();
+        }
+        runTime_.setTime(snapshotTime_, snapshotIndex_);
+        runTime_.writeNow();
+        written = runTime_.timePath();
+    }
+
+    FatalError
+        << message.c_str() << nl;
+    if (written.size())
+    {
+        FatalError
+            << "    The last state that passed the checks of every module"
+            << " (t = " << snapshotTime_ << " s, step " << snapshotIndex_
+            << ") is written to " << written << nl;
+    }
+    else
+    {
+        FatalError
+            << "    No state after the start passed the checks"
+            << " (snapshotInterval): nothing is written, the start time's"
+            << " inputs are as they were" << nl;
+    }
+    FatalError << exit(FatalError);
+    std::abort();   // (exit throws or ends the process)
 }
 
 

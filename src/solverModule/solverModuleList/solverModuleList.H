@@ -17,6 +17,15 @@ Description
     others give an upper bound and sub-cycle. The host sets Time's deltaT
     to the result; the deltaT entry of controlDict is not used.
 
+    The watchdog: every snapshotInterval steps (the smallest any module asks
+    for), once every module has passed its checkState(), all take their
+    snapshots together. A module that finds its state broken calls
+    solverModule::stopAtLastGoodState: all modules go back to that
+    snapshot, which is written as a time directory (fluid, particles,
+    contact history and coupling of the same step), never over the start
+    time's inputs: if the last good state is the start's, nothing is
+    written and the case reruns as it is after the fix.
+
 Usage
     \verbatim
     modules
@@ -78,6 +87,15 @@ class solverModuleList
         //  unsplit run does)
         scalar timeOrigin_;
 
+        //- Steps between the modules' snapshots (0: none), and the time
+        //  value and index of the last one
+        label snapshotInterval_;
+        scalar snapshotTime_;
+        label snapshotIndex_;
+
+        //- The list of the run, for the watchdog's stop
+        static solverModuleList* active_;
+
 
     // Private Member Functions
 
@@ -90,6 +108,9 @@ class solverModuleList
         //- Print one progress line
         void printProgress() const;
 
+        //- Check every module and take their snapshots together
+        void snapshot();
+
 
 public:
 
@@ -97,6 +118,16 @@ public:
 
         //- Read the modules dictionary of controlDict and construct them
         explicit solverModuleList(Time& runTime);
+
+
+    //- Destructor
+    ~solverModuleList()
+    {
+        if (active_ == this)
+        {
+            active_ = nullptr;
+        }
+    }
 
 
     // Member Functions
@@ -126,6 +157,12 @@ public:
         //- Fatal error if an enabled function object of controlDict
         //  was not constructed (OpenFOAM only warns)
         void checkFunctionObjects() const;
+
+        //- See solverModule::stopAtLastGoodState
+        [[noreturn]] void stopAtLastGoodState(const string& message);
+
+        //- The list of the run (nullptr outside one)
+        static solverModuleList* active() { return active_; }
 };
 
 

@@ -6,6 +6,7 @@
 #include "suspensionStress.H"
 #include "lbmDemCoupling.H"
 #include "addToRunTimeSelectionTable.H"
+#include "inputChecks.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -32,13 +33,30 @@ Foam::functionObjects::suspensionStress::suspensionStress
     writeFile(runTime, name, name, dict),
     walls_(-1),
     gapDir_(-1),
-    gammaDot_(0), etaR_(0), muE_(0), Iv_(0)
+    gammaDot_(0), etaR_(0), muE_(0), Iv_(0),
+    stressScale_(1),
+    steadyFrom_(0), steadyWindow_(0), steadyTolerance_(0.02),
+    steadyTimes_(), steadyEtaR_(),
+    steady_(false)
 {
     read(dict);
 
     const lbm::latticeDomain& d = module().fluid().domain();
     OFstream& os = file();
     writeHeader(os, "Plate stresses (Pa) of module " + moduleName());
+    if (stressScale_ != 1)
+    {
+        writeHeader
+        (
+            os,
+            "Physical stresses: the simulated ones times stressScale "
+          + Foam::name(stressScale_) + " (Stokes-limit similarity)"
+        );
+        Info<< type() << " " << name << ": the stresses are mapped to the"
+            << " physical point, times " << stressScale_
+            << " (Stokes-limit similarity: eta_f and k_n simulated lower by"
+            << " 1/" << stressScale_ << ")" << nl;
+    }
     writeHeader
     (
         os,
@@ -86,6 +104,23 @@ bool Foam::functionObjects::suspensionStress::read(const dictionary& dict)
             << "suspensionStress needs plates: walls on both faces of one"
             << " direction of the fluid box" << exit(FatalIOError);
     }
+    stressScale_ = inputChecks::getScalarOrDefault
+    (
+        dict, "stressScale", 1, 0, GREAT, true,
+        "Physical over simulated stress (Stokes-limit similarity)"
+    );
+    const dictionary& sd = dict.subOrEmptyDict("steadyState");
+    steadyWindow_ = inputChecks::getScalarOrDefault
+    (
+        sd, "window", 0, 0, GREAT, false,
+        "Time window (s) of the steady-state test; 0: run to the end"
+    );
+    steadyFrom_ = inputChecks::getScalarOrDefault(sd, "from", 0, 0, GREAT);
+    steadyTolerance_ = inputChecks::getScalarOrDefault
+    (
+        sd, "tolerance", 0.02, 0, 1, true,
+        "Relative change of the window mean of eta_r accepted as steady"
+    );
     return true;
 }
 
@@ -155,7 +190,68 @@ bool Foam::functionObjects::suspensionStress::execute()
     muE_ = mag(Pp) > VSMALL ? tau/Pp : 0;
     Iv_ = mag(Pp) > VSMALL ? mu*gammaDot_/Pp : 0;
 
+    // The ratios are the same for the simulated and the physical point;
+    // the stresses are reported for the physical one
+    if (stressScale_ != 1)
+    {
+        for (parts& p : plates_)
+        {
+            for (scalar& s : p.tau) { s *= stressScale_; }
+            for (scalar& s : p.P) { s *= stressScale_; }
+        }
+    }
+
+    checkSteadyState();
+
     return true;
+}
+
+
+void Foam::functionObjects::suspensionStress::checkSteadyState()
+{
+    const scalar t = time_.value();
+    if (steadyWindow_ <= 0 || steady_ || t < steadyFrom_)
+    {
+        return;
+    }
+    steadyTimes_.append(t);
+    steadyEtaR_.append(etaR_);
+    if (t < steadyFrom_ + 2*steadyWindow_)
+    {
+        return;
+    }
+
+    scalar a = 0, b = 0;
+    label na = 0, nb = 0;
+    forAll(steadyTimes_, i)
+    {
+        if (steadyTimes_[i] > t - steadyWindow_)
+        {
+            a += steadyEtaR_[i];
+            ++na;
+        }
+        else if (steadyTimes_[i] > t - 2*steadyWindow_)
+        {
+            b += steadyEtaR_[i];
+            ++nb;
+        }
+    }
+    if (na < 5 || nb < 5)
+    {
+        return;
+    }
+    a /= na;
+    b /= nb;
+    if (mag(a - b) < steadyTolerance_*mag(a))
+    {
+        steady_ = true;
+        Info<< nl << type() << " " << name() << ": steady state reached at"
+            << " t = " << t << " s (strain " << t*gammaDot_ << "): the mean"
+            << " eta_r of the last window, " << a << ", is within "
+            << steadyTolerance_ << " of the window before, " << b
+            << "; stopping" << nl << endl;
+        time_.stopAt(Time::stopAtControls::saWriteNow);
+    }
 }
 
 

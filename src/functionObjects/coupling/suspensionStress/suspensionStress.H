@@ -25,6 +25,16 @@ Description
     coefficient mu_e = tau/P_p and viscous number I_v = mu_f gammadot/P_p
     of Boyer et al. (2011).
 
+    With the Stokes-limit similarity (shearCellSetup) the point is run with
+    eta_f and k_n lowered by s: the stresses are then written for the
+    physical point, times stressScale = 1/s (the ratios eta_r, mu_e and
+    I_v are the same for both).
+
+    With steadyState, the run stops (writing its state) once the mean of
+    eta_r over the last window differs from the mean over the window before
+    by less than the tolerance, relative; the log says so ("steady state
+    reached").
+
     Output: postProcessing/<name>/<startTime>/<name>.dat with columns
     \verbatim
     # Time  <wall>_tauFluid <wall>_tauContact <wall>_tauLub <wall>_tau
@@ -40,6 +50,8 @@ Usage
         libs            (couplingFunctionObjects);
         writeControl    timeStep;
         writeInterval   10;
+        stressScale     1;
+        steadyState     { from 0.00095; window 0.00095; tolerance 0.02; }
     }
     \endverbatim
 
@@ -49,6 +61,9 @@ Usage
         libs          | (couplingFunctionObjects)       | yes |
         module        | the coupling module             | no  | coupling
         writePrecision| digits in the .dat file         | no  | 6
+        stressScale   | physical over simulated stress  | no  | 1
+        steadyState   | stop at steady state: from (s), window (s),
+                        tolerance (relative); window 0 never stops | no |
     \endtable
 
 SourceFiles
@@ -63,6 +78,7 @@ SourceFiles
 #include "writeFile.H"
 #include "vector.H"
 #include "FixedList.H"
+#include "DynamicList.H"
 
 namespace Foam
 {
@@ -105,6 +121,22 @@ private:
         FixedList<parts, 2> plates_;
         scalar gammaDot_, etaR_, muE_, Iv_;
 
+        //- Physical over simulated stress (the Stokes-limit similarity)
+        scalar stressScale_;
+
+        //- Steady-state stop: samples of eta_r from time from_ on, the
+        //  window (s) and the tolerance; window 0: never stops
+        scalar steadyFrom_, steadyWindow_, steadyTolerance_;
+        DynamicList<scalar> steadyTimes_, steadyEtaR_;
+        bool steady_;
+
+
+    // Private Member Functions
+
+        //- Sample eta_r; stop the run at steady state: the means of eta_r
+        //  over the last two windows differ by less than the tolerance
+        void checkSteadyState();
+
 
 public:
 
@@ -130,6 +162,9 @@ public:
 
         const FixedList<parts, 2>& plates() const { return plates_; }
         scalar etaR() const { return etaR_; }
+
+        //- Whether the run stopped at steady state
+        bool steady() const { return steady_; }
 
         virtual bool read(const dictionary& dict);
         virtual bool execute();
