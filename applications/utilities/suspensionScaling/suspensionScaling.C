@@ -25,13 +25,33 @@ Description
         column of a time series (.dat), from time t0 on, by block averages
         (10 blocks), printing "mean <m> stderr <s> samples <n>".
 
+    -study <results.dat> [-output dir] [-group name]: the analysis of the
+        study (libsuspensionAnalysis, doc/study.md "The analysis") on the
+        results table of a sweep (columns named by a comment line before
+        the rows; rows whose status is not ok skipped). Per series (a
+        group's rows of one eta_f, mu_p, D_p): Herschel-Bulkley fits per
+        phi, phi_d from the sign change of the curvature of ln(1/eta_r) in
+        ln tau, beta_eta and beta_tau about it, the collapse onto two
+        master curves and C_max against phi. Writes tables (.dat), gnuplot
+        scripts and PNGs into dir (default analysis/, one directory per
+        series; see studyReport.H) and prints per series, last,
+        \verbatim
+        phi_d <value> [<low>, <high>]
+        beta_eta <value> [<low>, <high>]
+        beta_tau <value> [<low>, <high>]
+        \endverbatim
+        (95 % intervals, that of phi_d propagated into the exponents),
+        after the collapse quality and C_max at phi_d.
+
 Usage
     \b suspensionScaling -einstein <table>
     \b suspensionScaling -series <file> -column <n> [-from <t0>]
+    \b suspensionScaling -study <results.dat> [-output <dir>] [-group <name>]
 
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "studyReport.H"
 #include "IFstream.H"
 #include "IOmanip.H"
 #include <Eigen/Dense>
@@ -179,6 +199,9 @@ int main(int argc, char *argv[])
     argList::addOption("series", "file", "Mean and standard error of a column");
     argList::addOption("column", "n", "Column of -series (0 is time)");
     argList::addOption("from", "t0", "First time of -series");
+    argList::addOption("study", "results", "Analysis of a results table");
+    argList::addOption("output", "dir", "Directory of -study (analysis)");
+    argList::addOption("group", "name", "Only this group of -study");
     argList args(argc, argv, false, false, false);
 
     if (args.found("einstein"))
@@ -194,10 +217,34 @@ int main(int argc, char *argv[])
             args.getOrDefault<scalar>("from", -GREAT)
         );
     }
+    else if (args.found("study"))
+    {
+        // The library reports bad input as std::runtime_error
+        try
+        {
+            const suspensionAnalysis::resultsTable table
+            (
+                args.get<fileName>("study")
+            );
+            const studyReport report
+            (
+                table,
+                args.getOrDefault<fileName>("output", "analysis"),
+                args.getOrDefault<word>("group", word::null)
+            );
+            report.write();
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << e.what() << exit(FatalError);
+        }
+    }
     else
     {
         FatalErrorInFunction
-            << "Give -einstein <table> or -series <file>" << exit(FatalError);
+            << "Give -einstein <table>, -series <file> or -study <results>"
+            << exit(FatalError);
     }
     return 0;
 }
