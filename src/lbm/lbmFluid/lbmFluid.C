@@ -84,13 +84,13 @@ bool Foam::lbmFluid::stateIsGood(labelVector& badCell) const
 }
 
 
-void Foam::lbmFluid::watchdogFail(const word& reason)
+Foam::string Foam::lbmFluid::failure(const string& reason) const
 {
     labelVector cell;
     stateIsGood(cell);
 
     OStringStream os;
-    os  << "Watchdog: " << reason.c_str();
+    os  << reason.c_str();
     if (cell.x() >= 0)
     {
         os  << " at cell " << cell << " (centre "
@@ -102,7 +102,13 @@ void Foam::lbmFluid::watchdogFail(const word& reason)
         << " (watchdog/maxDensityDeviation)" << nl
         << "    Lower the Mach number (smaller deltaT or Ma), raise tau,"
         << " or use TRT with magic 0.25 (most stable)";
-    stopAtLastGoodState(os.str());
+    return os.str();
+}
+
+
+void Foam::lbmFluid::watchdogFail(const string& reason)
+{
+    stopAtLastGoodState("Watchdog: " + failure(reason));
 }
 
 
@@ -113,10 +119,11 @@ Foam::string Foam::lbmFluid::checkState() const
     {
         return string();
     }
-    OStringStream os;
-    os  << "density excursion or non-finite density at cell " << bad
-        << " (|rho/rho0 - 1| > " << maxDensityDeviation_ << ")";
-    return os.str();
+    return failure
+    (
+        "density excursion or non-finite density, found in the state to"
+        " snapshot"
+    );
 }
 
 

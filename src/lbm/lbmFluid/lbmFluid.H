@@ -146,8 +146,12 @@ class lbmFluid
         //- Print the set-up in SI and lattice units
         void printSetup() const;
 
+        //- What the watchdog reports: the reason, the cell and step, and
+        //  the fix
+        string failure(const string& reason) const;
+
         //- Stop at the last good state of every module, and explain
-        [[noreturn]] void watchdogFail(const word& reason);
+        [[noreturn]] void watchdogFail(const string& reason);
 
         //- Check the current state cell by cell (snapshots, start)
         bool stateIsGood(labelVector& badCell) const;

@@ -256,7 +256,8 @@ public:
                 return 0;
             }
 
-            //- What is wrong with the current state, empty if nothing
+            //- What is wrong with the current state (the watchdog's message
+            //  after "Watchdog: "), empty if nothing
             virtual string checkState() const
             {
                 return string();

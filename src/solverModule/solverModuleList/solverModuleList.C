@@ -350,11 +350,7 @@ void Foam::solverModuleList::snapshot()
         const string problem(m.checkState());
         if (!problem.empty())
         {
-            stopAtLastGoodState
-            (
-                "Watchdog: " + problem + ", found in the state to snapshot"
-                " (module " + m.name() + ")"
-            );
+            stopAtLastGoodState("Watchdog: " + problem);
         }
     }
     for (solverModule& m : modules_)
