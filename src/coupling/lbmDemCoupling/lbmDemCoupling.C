@@ -98,6 +98,9 @@ Foam::lbmDemCoupling::lbmDemCoupling
     torque_(),
     fixedParticles_(false),
     imprinted_(false),
+    implicitSlaved_(true),
+    slaved_(),
+    slavedSnapshot_(),
     lubricationWallForce_(fluid_.domain().walls().size(), Zero),
     seconds_{0, 0, 0, 0},
     reportSteps_(0)
@@ -186,6 +189,13 @@ Foam::lbmDemCoupling::lbmDemCoupling
             dict_, "particleMotion", {"free", "fixed"}, "free"
         ) == "fixed";
 
+    implicitSlaved_ =
+        inputChecks::getChoice
+        (
+            dict_, "slavedFluid", {"implicit", "lagged"}, "implicit"
+        ) == "implicit";
+    readState();
+
     // This module orders the steps of the two it couples
     fluid_.setDriver(name);
     particles_.setDriver(name);
@@ -209,6 +219,12 @@ Foam::lbmDemCoupling::lbmDemCoupling
     {
         Info<< "    lubrication off" << nl;
     }
+    Info<< "    slaved fluid "
+        << (
+               implicitSlaved_
+             ? "implicit: accelerated with the spheres in their sub-steps"
+             : "lagged: its inertia felt one lattice step late"
+           ) << nl;
 }
 
 
@@ -296,11 +312,30 @@ void Foam::lbmDemCoupling::evolve()
     particles_.externalForce() = force_;
     particles_.externalTorque() = torque_;
 
+    // The slaved fluid accelerated with the spheres in their sub-steps
+    const bool implicit = implicitSlaved_ && !fixedParticles_;
+    if (implicit)
+    {
+        scalarField volume, moment, addedMass, addedInertia;
+        imprint_->slavedFluid(volume, moment);
+        slaved_.beforeParticles
+        (
+            c.id, c.v, c.omega, volume, moment, u.rho(), dx, dt,
+            particles_.externalForce(), particles_.externalTorque(),
+            addedMass, addedInertia
+        );
+        particles_.setAddedInertia(addedMass, addedInertia);
+    }
+
     // 4. The DEM sub-steps of this lattice step
     double t3 = now();
     if (!fixedParticles_)
     {
         particles_.evolve();
+    }
+    if (implicit)
+    {
+        slaved_.afterParticles(c.id, c.v, c.omega);
     }
     double t4 = now();
 
@@ -313,6 +348,31 @@ void Foam::lbmDemCoupling::evolve()
     seconds_[2] += t3 - t2 + sweepForces;
     seconds_[3] += t4 - t3;
     ++reportSteps_;
+}
+
+
+bool Foam::lbmDemCoupling::readState()
+{
+    if (!isFile(statePath("state")))
+    {
+        return false;
+    }
+    readStateFile("state", [&](Istream& is) { slaved_.read(is); });
+    return true;
+}
+
+
+bool Foam::lbmDemCoupling::writeState() const
+{
+    if (implicitSlaved_)
+    {
+        writeStateFile
+        (
+            "state", "couplingState",
+            [&](Ostream& os) { slaved_.write(os); }
+        );
+    }
+    return true;
 }
 
 

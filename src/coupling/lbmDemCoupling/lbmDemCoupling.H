@@ -57,6 +57,7 @@ Usage
     lubrication         none;           // or { type NguyenLadd; ... }
     particleMotion      free;           // or fixed
     subCycles           auto;           // DEM steps per lattice step, or n
+    slavedFluid         implicit;       // or lagged
     \endverbatim
 
     \table
@@ -76,6 +77,11 @@ Usage
                         velocities read (the fluid sees them move, they do
                         not; for drag and torque on prescribed spheres)
                                                                | no  | free
+        slavedFluid   | implicit: the fluid that the collision slaves to a
+                        sphere is accelerated with it in its DEM sub-steps
+                        (see slavedFluidInertia); lagged: its inertia comes
+                        with the next lattice step's force, which makes
+                        dense frictional packings blow up | no  | implicit
     \endtable
 
 SourceFiles
@@ -91,6 +97,7 @@ SourceFiles
 #include "demParticles.H"
 #include "particleImprint.H"
 #include "lubricationModel.H"
+#include "slavedFluidInertia.H"
 
 namespace Foam
 {
@@ -127,6 +134,12 @@ class lbmDemCoupling
 
         //- The imprint has been made (once is enough for fixed particles)
         bool imprinted_;
+
+        //- The inertia of the fluid slaved to the spheres taken in the
+        //  step that accelerates them (slavedFluid implicit), or one
+        //  lattice step late (lagged)
+        bool implicitSlaved_;
+        coupling::slavedFluidInertia slaved_, slavedSnapshot_;
 
         //- Lubrication force on each fluid wall in the last step (N)
         List<vector> lubricationWallForce_;
@@ -212,8 +225,17 @@ public:
             virtual void setDeltaT(const scalar deltaT);
             virtual void evolve();
             virtual void report(Ostream& os) const;
-            virtual bool readState() { return false; }
-            virtual bool writeState() const { return true; }
+            virtual bool readState();
+            virtual bool writeState() const;
+            virtual void snapshot() { slavedSnapshot_ = slaved_; }
+            virtual void restoreSnapshot() { slaved_ = slavedSnapshot_; }
+
+            //- Momentum given to the slaved fluid and not yet returned
+            //  (kg m/s): fluid + particles + this is conserved
+            vector outstandingMomentum() const
+            {
+                return slaved_.outstanding();
+            }
 };
 
 

@@ -89,7 +89,10 @@ bool Foam::functionObjects::momentumBalance::write()
 
     OFstream& os = file();
     writeCurrentTime(os);
-    const vector total = fluid_ + particles_;
+    // With the slaved fluid implicit, the momentum the spheres gave to the
+    // fluid slaved to them in the last step returns with the next step's
+    // force: until then it is counted apart
+    const vector total = fluid_ + particles_ + c.outstandingMomentum();
     for (const vector& v : {fluid_, particles_, total})
     {
         os  << tab << v.x() << tab << v.y() << tab << v.z();

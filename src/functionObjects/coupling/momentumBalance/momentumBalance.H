@@ -11,9 +11,12 @@ Group
 Description
     Linear momentum of the fluid (sum of rho u dx^3 over the lattice, the
     fluid inside partially saturated cells included), of the particles
-    (sum of m v) and their sum. In a periodic box without walls or body
-    force the sum is conserved: the coupling moves momentum between the
-    two, it does not make any.
+    (sum of m v) and their sum, with the momentum the spheres gave in the
+    last step to the fluid slaved to them, which returns with the next
+    step's force (the coupling's outstandingMomentum; zero with slavedFluid
+    lagged). In a periodic box without walls or body force the total is
+    conserved: the coupling moves momentum between the two, it does not
+    make any.
 
     The momenta are taken when they are written (those of the step
     written): the fluid's takes a pass over the lattice.
