@@ -1,0 +1,399 @@
+/*---------------------------------------------------------------------------*\
+  lbmDemFoam: coupled lattice-Boltzmann / discrete-element suspensions
+  License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "ContactModel.H"
+
+namespace Foam
+{
+namespace dem
+{
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class Law>
+ContactModel<Law>::ContactModel
+(
+    const dictionary& dict,
+    const boxDomain& domain
+)
+:
+    contactModel(dict, domain),
+    law_(dict),
+    pair_(law_.read(dict, nullptr)),
+    wall_(domain.walls().size()),
+    rolling_(pair_.muRoll > 0),
+    wallNames_(domain.walls().size()),
+    spills_(),
+    threadWallForce_(),
+    nPair_(),
+    nWall_(),
+    maxOv_()
+{
+    forAll(wall_, wi)
+    {
+        wall_[wi] = law_.read(dict, wallContactDict(dict, domain, wi));
+        wallNames_[wi] = domain.walls()[wi].name;
+        rolling_ = rolling_ || wall_[wi].muRoll > 0;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class Law>
+template<bool Clip, bool Roll>
+inline void ContactModel<Law>::contact
+(
+    const params& p,
+    const vector& n,
+    const scalar delta,
+    const scalar meff,
+    const scalar reff,
+    const vector& vr,
+    const vector& wRel,
+    const scalar dt,
+    const bool update,
+    vector& h,
+    vector& F,
+    vector& Tt,
+    vector& M
+) const
+{
+    const scalar vn = vr & n;
+    const vector vt(vr - vn*n);
+
+    scalar Fn, kt, gt;
+    law_.normal(p, delta, meff, reff, vn, Fn, kt, gt);
+    if (Clip)
+    {
+        Fn = std::max(Fn, scalar(0));
+    }
+
+    if (update)
+    {
+        // Rotate the history into the current tangent plane: project and
+        // rescale to the old length, by 1/sqrt(1 - x), x = (h.n)^2/h^2.
+        // The normal turns little in a step (x ~ (omega dt)^2), so a
+        // series to x^2 is exact to round-off there (error 5/16 x^3); it
+        // keeps a divide and a square root off the critical path.
+        const scalar h2 = h & h;
+        const scalar invH2 = 1/max(h2, VSMALL);
+        const scalar hn = h & n;
+        if (hn != 0)
+        {
+            const scalar x = hn*hn*invH2;
+            h -= hn*n;
+            if (x < 1e-5)
+            {
+                h *= 1 + x*(0.5 + 0.375*x);
+            }
+            else
+            {
+                // (a history along the normal, e.g. round-off in a head-on
+                // contact, has no tangential part left)
+                const scalar h2new = h & h;
+                if (h2new > 0)
+                {
+                    h *= std::sqrt(h2/h2new);
+                }
+            }
+        }
+        h += dt*vt;
+    }
+
+    vector Ft(-kt*h - gt*vt);
+    const scalar Ft2 = Ft & Ft;
+    const scalar Fc = p.mu*std::abs(Fn);
+
+    if (Ft2 > Fc*Fc)
+    {
+        // Sliding: Coulomb cap, history reset to the capped spring
+        Ft *= Fc/std::sqrt(Ft2);
+        if (update && kt > 0)
+        {
+            h = -(Ft + gt*vt)/kt;
+        }
+    }
+
+    F = Fn*n + Ft;
+    Tt = Ft ^ n;        // = -n x F_t; torque on i is r_i Tt
+
+    if (Roll)
+    {
+        const vector w(wRel - (wRel & n)*n);
+        const scalar wMag = std::sqrt(w & w);
+        M = (wMag > 0 ? (-p.muRoll*reff*std::abs(Fn)/wMag)*w : vector(Zero));
+    }
+}
+
+
+template<class Law>
+template<bool Clip, bool Roll>
+void ContactModel<Law>::kernel(contactData& s, const int t) const
+{
+    const labelList& ts = *s.threadStart;
+    const label i0 = ts[t];
+    const label i1 = ts[t + 1];
+
+    const vector* __restrict__ x = s.x;
+    const vector* __restrict__ v = s.v;
+    const vector* __restrict__ w = s.omega;
+    const scalar* __restrict__ r = s.radius;
+    const scalar* __restrict__ m = s.mass;
+    vector* __restrict__ f = s.f;
+    vector* __restrict__ tq = s.torque;
+    const label* __restrict__ off = s.offsets;
+    const label* __restrict__ nbr = s.nbr;
+    vector* __restrict__ hist = s.history;
+    const boxDomain::periodicImage image = s.image;
+    const scalar dt = s.dt;
+    const bool update = s.updateHistory;
+    const label nWalls = s.nWalls;
+
+    std::vector<std::vector<spill>>& sp = spills_[t];
+    for (auto& q : sp)
+    {
+        q.clear();
+    }
+    std::vector<vector>& wf = threadWallForce_[t];
+    wf.assign(nWalls, Zero);
+
+    label np = 0, nw = 0;
+
+    // Largest overlap/D as the pair (delta, D) with the largest ratio,
+    // compared by cross-multiplication (no division per contact)
+    scalar ovDelta = 0, ovD = 1;
+
+    for (label i = i0; i < i1; ++i)
+    {
+        const vector xi = x[i];
+        const vector vi = v[i];
+        const vector wi = w[i];
+        const scalar ri = r[i];
+        const scalar mi = m[i];
+
+        vector fi(Zero), ti(Zero);
+
+        for (label k = off[i]; k < off[i + 1]; ++k)
+        {
+            const label j = nbr[k];
+            scalar dx = xi.x() - x[j].x();
+            scalar dy = xi.y() - x[j].y();
+            scalar dz = xi.z() - x[j].z();
+            image(dx, dy, dz);
+            const scalar r2 = dx*dx + dy*dy + dz*dz;
+            const scalar rj = r[j];
+            const scalar rs = ri + rj;
+
+            if (r2 >= rs*rs)
+            {
+                if (update)
+                {
+                    vector& h = hist[k];
+                    if (h.x() != 0 || h.y() != 0 || h.z() != 0)
+                    {
+                        h = Zero;
+                    }
+                }
+                continue;
+            }
+
+            // (coincident centres: any normal, no division by zero)
+            const scalar dist = std::sqrt(r2);
+            const scalar invDist = 1/max(dist, VSMALL);
+            const vector n(dx*invDist, dy*invDist, dz*invDist);
+            const scalar delta = rs - dist;
+            const scalar mj = m[j];
+            const vector wj = w[j];
+
+            const vector vr(vi - v[j] - ((ri*wi + rj*wj) ^ n));
+
+            vector F, Tt, M;
+            contact<Clip, Roll>
+            (
+                pair_, n, delta, mi*mj/(mi + mj), ri*rj/rs, vr,
+                wi - wj, dt, update, hist[k], F, Tt, M
+            );
+
+            fi += F;
+            vector Ti(ri*Tt);
+            vector Tj(rj*Tt);
+            if (Roll)
+            {
+                Ti += M;
+                Tj -= M;
+            }
+            ti += Ti;
+
+            if (j >= i0 && j < i1)
+            {
+                f[j] -= F;
+                tq[j] += Tj;
+            }
+            else
+            {
+                // Kept for the thread that owns j, added in thread order
+                int d = 0;
+                while (j >= ts[d + 1])
+                {
+                    ++d;
+                }
+                sp[d].push_back({j, -F, Tj});
+            }
+
+            ++np;
+            const scalar Dmin = 2*std::min(ri, rj);
+            if (delta*ovD > ovDelta*Dmin)
+            {
+                ovDelta = delta;
+                ovD = Dmin;
+            }
+        }
+
+        // Walls
+        for (label wk = 0; wk < nWalls; ++wk)
+        {
+            const label a = s.wallAxis[wk];
+            const scalar sign = s.wallSign[wk];
+            const scalar delta = ri - sign*(xi[a] - s.wallPos[wk]);
+            vector& h = s.wallHistory[wk][i];
+
+            if (delta <= 0)
+            {
+                if (update && (h.x() != 0 || h.y() != 0 || h.z() != 0))
+                {
+                    h = Zero;
+                }
+                continue;
+            }
+
+            vector n(Zero);
+            n[a] = sign;
+            const vector vr(vi - s.wallU[wk] - ri*(wi ^ n));
+
+            vector F, Tt, M;
+            contact<Clip, Roll>
+            (
+                wall_[wk], n, delta, mi, ri, vr, wi, dt, update,
+                h, F, Tt, M
+            );
+
+            fi += F;
+            ti += ri*Tt;
+            if (Roll)
+            {
+                ti += M;
+            }
+            wf[wk] -= F;
+
+            ++nw;
+            if (delta*ovD > ovDelta*2*ri)
+            {
+                ovDelta = delta;
+                ovD = 2*ri;
+            }
+        }
+
+        f[i] += fi;
+        tq[i] += ti;
+    }
+
+    nPair_[t] = np;
+    nWall_[t] = nw;
+    maxOv_[t] = ovDelta/ovD;
+}
+
+
+template<class Law>
+void ContactModel<Law>::prepare(const int nT, const label) const
+{
+    spills_.resize(nT);
+    for (auto& q : spills_)
+    {
+        q.resize(nT);
+    }
+    threadWallForce_.resize(nT);
+    nPair_.assign(nT, 0);
+    nWall_.assign(nT, 0);
+    maxOv_.assign(nT, 0);
+}
+
+
+template<class Law>
+void ContactModel<Law>::threadForces(contactData& s, const int t) const
+{
+    if (clip_)
+    {
+        rolling_ ? kernel<true, true>(s, t) : kernel<true, false>(s, t);
+    }
+    else
+    {
+        rolling_ ? kernel<false, true>(s, t) : kernel<false, false>(s, t);
+    }
+}
+
+
+template<class Law>
+void ContactModel<Law>::applySpills(contactData& s, const int t) const
+{
+    vector* __restrict__ f = s.f;
+    vector* __restrict__ tq = s.torque;
+    const int nT = spills_.size();
+    for (int src = 0; src < nT; ++src)
+    {
+        for (const spill& e : spills_[src][t])
+        {
+            f[e.j] += e.F;
+            tq[e.j] += e.T;
+        }
+    }
+}
+
+
+template<class Law>
+void ContactModel<Law>::mergeStatistics(contactData& s) const
+{
+    const int nT = nPair_.size();
+    s.nPairContacts = 0;
+    s.nWallContacts = 0;
+    s.maxOverlapRatio = 0;
+    for (label wk = 0; wk < s.nWalls; ++wk)
+    {
+        s.wallForce[wk] = Zero;
+    }
+    for (int t = 0; t < nT; ++t)
+    {
+        s.nPairContacts += nPair_[t];
+        s.nWallContacts += nWall_[t];
+        s.maxOverlapRatio = std::max(s.maxOverlapRatio, maxOv_[t]);
+        for (label wk = 0; wk < s.nWalls; ++wk)
+        {
+            s.wallForce[wk] += threadWallForce_[t][wk];
+        }
+    }
+}
+
+
+template<class Law>
+void ContactModel<Law>::print(Ostream& os) const
+{
+    os  << "    contact model " << Law::name() << ", normal force "
+        << (clip_ ? "clipped at zero (F_n >= 0)" : "not clipped") << nl
+        << "      particle-particle: ";
+    law_.print(os, pair_);
+    os  << nl;
+    forAll(wall_, wi)
+    {
+        os  << "      wall " << wallNames_[wi] << ": ";
+        law_.print(os, wall_[wi]);
+        os  << nl;
+    }
+}
+
+
+} // End namespace dem
+} // End namespace Foam
+
+// ************************************************************************* //
