@@ -131,178 +131,206 @@ inline void ContactModel<Law>::contact
 
 template<class Law>
 template<bool Clip, bool Roll>
-void ContactModel<Law>::kernel(contactData& s, const int t) const
+inline __attribute__((always_inline))
+void ContactModel<Law>::pairContacts
+(
+    threadPass& tp,
+    const particleI& p,
+    vector& fi,
+    vector& ti
+) const
 {
-    const labelList& ts = *s.threadStart;
-    const label i0 = ts[t];
-    const label i1 = ts[t + 1];
+    const vector* __restrict__ x = tp.x;
+    const vector* __restrict__ v = tp.v;
+    const vector* __restrict__ w = tp.w;
+    const scalar* __restrict__ r = tp.r;
+    const scalar* __restrict__ m = tp.m;
+    vector* __restrict__ f = tp.f;
+    vector* __restrict__ tq = tp.tq;
+    const label* __restrict__ off = tp.off;
+    const label* __restrict__ nbr = tp.nbr;
+    vector* __restrict__ hist = tp.hist;
+    const boxDomain::periodicImage image = tp.image;
+    const scalar dt = tp.dt;
+    const bool update = tp.update;
 
-    const vector* __restrict__ x = s.x;
-    const vector* __restrict__ v = s.v;
-    const vector* __restrict__ w = s.omega;
-    const scalar* __restrict__ r = s.radius;
-    const scalar* __restrict__ m = s.mass;
-    vector* __restrict__ f = s.f;
-    vector* __restrict__ tq = s.torque;
-    const label* __restrict__ off = s.offsets;
-    const label* __restrict__ nbr = s.nbr;
-    vector* __restrict__ hist = s.history;
-    const boxDomain::periodicImage image = s.image;
-    const scalar dt = s.dt;
-    const bool update = s.updateHistory;
-    const label nWalls = s.nWalls;
+    const label i = p.i;
+    const scalar ri = p.r;
+    const scalar mi = p.m;
 
-    std::vector<std::vector<spill>>& sp = spills_[t];
-    for (auto& q : sp)
+    for (label k = off[i]; k < off[i + 1]; ++k)
     {
-        q.clear();
-    }
-    std::vector<vector>& wf = threadWallForce_[t];
-    wf.assign(nWalls, Zero);
+        const label j = nbr[k];
+        scalar dx = p.x.x() - x[j].x();
+        scalar dy = p.x.y() - x[j].y();
+        scalar dz = p.x.z() - x[j].z();
+        image(dx, dy, dz);
+        const scalar r2 = dx*dx + dy*dy + dz*dz;
+        const scalar rj = r[j];
+        const scalar rs = ri + rj;
 
-    label np = 0, nw = 0;
-
-    // Largest overlap/D as the pair (delta, D) with the largest ratio,
-    // compared by cross-multiplication (no division per contact)
-    scalar ovDelta = 0, ovD = 1;
-
-    for (label i = i0; i < i1; ++i)
-    {
-        const vector xi = x[i];
-        const vector vi = v[i];
-        const vector wi = w[i];
-        const scalar ri = r[i];
-        const scalar mi = m[i];
-
-        vector fi(Zero), ti(Zero);
-
-        for (label k = off[i]; k < off[i + 1]; ++k)
+        if (r2 >= rs*rs)
         {
-            const label j = nbr[k];
-            scalar dx = xi.x() - x[j].x();
-            scalar dy = xi.y() - x[j].y();
-            scalar dz = xi.z() - x[j].z();
-            image(dx, dy, dz);
-            const scalar r2 = dx*dx + dy*dy + dz*dz;
-            const scalar rj = r[j];
-            const scalar rs = ri + rj;
-
-            if (r2 >= rs*rs)
+            if (update)
             {
-                if (update)
-                {
-                    vector& h = hist[k];
-                    if (h.x() != 0 || h.y() != 0 || h.z() != 0)
-                    {
-                        h = Zero;
-                    }
-                }
-                continue;
-            }
-
-            // (coincident centres: any normal, no division by zero)
-            const scalar dist = std::sqrt(r2);
-            const scalar invDist = 1/max(dist, VSMALL);
-            const vector n(dx*invDist, dy*invDist, dz*invDist);
-            const scalar delta = rs - dist;
-            const scalar mj = m[j];
-            const vector wj = w[j];
-
-            const vector vr(vi - v[j] - ((ri*wi + rj*wj) ^ n));
-
-            vector F, Tt, M;
-            contact<Clip, Roll>
-            (
-                pair_, n, delta, mi*mj/(mi + mj), ri*rj/rs, vr,
-                wi - wj, dt, update, hist[k], F, Tt, M
-            );
-
-            fi += F;
-            vector Ti(ri*Tt);
-            vector Tj(rj*Tt);
-            if (Roll)
-            {
-                Ti += M;
-                Tj -= M;
-            }
-            ti += Ti;
-
-            if (j >= i0 && j < i1)
-            {
-                f[j] -= F;
-                tq[j] += Tj;
-            }
-            else
-            {
-                // Kept for the thread that owns j, added in thread order
-                int d = 0;
-                while (j >= ts[d + 1])
-                {
-                    ++d;
-                }
-                sp[d].push_back({j, -F, Tj});
-            }
-
-            ++np;
-            const scalar Dmin = 2*std::min(ri, rj);
-            if (delta*ovD > ovDelta*Dmin)
-            {
-                ovDelta = delta;
-                ovD = Dmin;
-            }
-        }
-
-        // Walls
-        for (label wk = 0; wk < nWalls; ++wk)
-        {
-            const label a = s.wallAxis[wk];
-            const scalar sign = s.wallSign[wk];
-            const scalar delta = ri - sign*(xi[a] - s.wallPos[wk]);
-            vector& h = s.wallHistory[wk][i];
-
-            if (delta <= 0)
-            {
-                if (update && (h.x() != 0 || h.y() != 0 || h.z() != 0))
+                vector& h = hist[k];
+                if (h.x() != 0 || h.y() != 0 || h.z() != 0)
                 {
                     h = Zero;
                 }
-                continue;
             }
-
-            vector n(Zero);
-            n[a] = sign;
-            const vector vr(vi - s.wallU[wk] - ri*(wi ^ n));
-
-            vector F, Tt, M;
-            contact<Clip, Roll>
-            (
-                wall_[wk], n, delta, mi, ri, vr, wi, dt, update,
-                h, F, Tt, M
-            );
-
-            fi += F;
-            ti += ri*Tt;
-            if (Roll)
-            {
-                ti += M;
-            }
-            wf[wk] -= F;
-
-            ++nw;
-            if (delta*ovD > ovDelta*2*ri)
-            {
-                ovDelta = delta;
-                ovD = 2*ri;
-            }
+            continue;
         }
 
-        f[i] += fi;
-        tq[i] += ti;
+        // (coincident centres: any normal, no division by zero)
+        const scalar dist = std::sqrt(r2);
+        const scalar invDist = 1/max(dist, VSMALL);
+        const vector n(dx*invDist, dy*invDist, dz*invDist);
+        const scalar delta = rs - dist;
+        const scalar mj = m[j];
+        const vector wj = w[j];
+
+        const vector vr(p.v - v[j] - ((ri*p.w + rj*wj) ^ n));
+
+        vector F, Tt, M;
+        contact<Clip, Roll>
+        (
+            pair_, n, delta, mi*mj/(mi + mj), ri*rj/rs, vr,
+            p.w - wj, dt, update, hist[k], F, Tt, M
+        );
+
+        fi += F;
+        vector Ti(ri*Tt);
+        vector Tj(rj*Tt);
+        if (Roll)
+        {
+            Ti += M;
+            Tj -= M;
+        }
+        ti += Ti;
+
+        if (j >= tp.i0 && j < tp.i1)
+        {
+            f[j] -= F;
+            tq[j] += Tj;
+        }
+        else
+        {
+            // Kept for the thread that owns j, added in thread order
+            int d = 0;
+            while (j >= tp.ts[d + 1])
+            {
+                ++d;
+            }
+            tp.sp[d].push_back({j, -F, Tj});
+        }
+
+        ++tp.np;
+        const scalar Dmin = 2*std::min(ri, rj);
+        if (delta*tp.ovD > tp.ovDelta*Dmin)
+        {
+            tp.ovDelta = delta;
+            tp.ovD = Dmin;
+        }
+    }
+}
+
+
+template<class Law>
+template<bool Clip, bool Roll>
+inline __attribute__((always_inline))
+void ContactModel<Law>::wallContacts
+(
+    const contactData& s,
+    threadPass& tp,
+    const particleI& p,
+    vector& fi,
+    vector& ti
+) const
+{
+    const scalar dt = tp.dt;
+    const bool update = tp.update;
+    const label nWalls = tp.nWalls;
+    const scalar ri = p.r;
+
+    for (label wk = 0; wk < nWalls; ++wk)
+    {
+        const label a = s.wallAxis[wk];
+        const scalar sign = s.wallSign[wk];
+        const scalar delta = ri - sign*(p.x[a] - s.wallPos[wk]);
+        vector& h = s.wallHistory[wk][p.i];
+
+        if (delta <= 0)
+        {
+            if (update && (h.x() != 0 || h.y() != 0 || h.z() != 0))
+            {
+                h = Zero;
+            }
+            continue;
+        }
+
+        vector n(Zero);
+        n[a] = sign;
+        const vector vr(p.v - s.wallU[wk] - ri*(p.w ^ n));
+
+        vector F, Tt, M;
+        contact<Clip, Roll>
+        (
+            wall_[wk], n, delta, p.m, ri, vr, p.w, dt, update,
+            h, F, Tt, M
+        );
+
+        fi += F;
+        ti += ri*Tt;
+        if (Roll)
+        {
+            ti += M;
+        }
+        tp.wf[wk] -= F;
+
+        ++tp.nw;
+        if (delta*tp.ovD > tp.ovDelta*2*ri)
+        {
+            tp.ovDelta = delta;
+            tp.ovD = 2*ri;
+        }
+    }
+}
+
+
+template<class Law>
+template<bool Clip, bool Roll>
+void ContactModel<Law>::kernel(contactData& s, const int t) const
+{
+    const labelList& ts = *s.threadStart;
+    threadPass tp
+    {
+        s.x, s.v, s.omega, s.radius, s.mass, s.f, s.torque,
+        s.offsets, s.nbr, s.history, s.image, s.dt, s.updateHistory,
+        s.nWalls, ts, ts[t], ts[t + 1], spills_[t], threadWallForce_[t],
+        0, 0, 0, 1
+    };
+    for (auto& q : tp.sp)
+    {
+        q.clear();
+    }
+    tp.wf.assign(tp.nWalls, Zero);
+
+    for (label i = tp.i0; i < tp.i1; ++i)
+    {
+        const particleI p{i, tp.x[i], tp.v[i], tp.w[i], tp.r[i], tp.m[i]};
+
+        vector fi(Zero), ti(Zero);
+        pairContacts<Clip, Roll>(tp, p, fi, ti);
+        wallContacts<Clip, Roll>(s, tp, p, fi, ti);
+
+        tp.f[i] += fi;
+        tp.tq[i] += ti;
     }
 
-    nPair_[t] = np;
-    nWall_[t] = nw;
-    maxOv_[t] = ovDelta/ovD;
+    nPair_[t] = tp.np;
+    nWall_[t] = tp.nw;
+    maxOv_[t] = tp.ovDelta/tp.ovD;
 }
 
 

@@ -36,6 +36,10 @@ Description
     the owner in a fixed order afterwards, so the result does not depend on
     timing.
 
+    The kernel runs over the particles i of the thread's range and calls,
+    for each, pairContacts (its listed neighbours) and wallContacts (the
+    walls), both inlined into it; contact is the force of one contact.
+
 SourceFiles
     ContactModel.C (included: templates, instantiated by each model)
 
@@ -71,12 +75,57 @@ public:
 
 private:
 
-    //- Force and torque on a particle of a later thread range
+    //- Force and torque on a particle of another thread range
     struct spill
     {
         label j;
         vector F;
         vector T;
+    };
+
+    //- Particle i of the kernel's loop, read once for its pair and wall
+    //  contacts
+    struct particleI
+    {
+        label i;
+        vector x;
+        vector v;
+        vector w;
+        scalar r;
+        scalar m;
+    };
+
+    //- One thread's pass of the kernel: the arrays and the step, read
+    //  once from the contactData (loop invariants, kept in registers),
+    //  its particle range, where the forces on other ranges and on the
+    //  walls go, and what it counts. The largest overlap/D is the pair
+    //  (ovDelta, ovD) of the largest ratio, compared by
+    //  cross-multiplication (no division per contact)
+    struct threadPass
+    {
+        const vector* __restrict__ x;
+        const vector* __restrict__ v;
+        const vector* __restrict__ w;
+        const scalar* __restrict__ r;
+        const scalar* __restrict__ m;
+        vector* __restrict__ f;
+        vector* __restrict__ tq;
+        const label* __restrict__ off;
+        const label* __restrict__ nbr;
+        vector* __restrict__ hist;
+        const boxDomain::periodicImage image;
+        const scalar dt;
+        const bool update;
+        const label nWalls;
+        const labelList& ts;
+        const label i0;
+        const label i1;
+        std::vector<std::vector<spill>>& sp;
+        std::vector<vector>& wf;
+        label np;
+        label nw;
+        scalar ovDelta;
+        scalar ovD;
     };
 
 
@@ -126,6 +175,30 @@ private:
             vector& M
         ) const;
 
+        //- Contacts of particle p with its listed neighbours: the force
+        //  and torque on p summed into fi, ti, those on a neighbour
+        //  applied (own range) or kept for its thread (spill)
+        template<bool Clip, bool Roll>
+        inline void pairContacts
+        (
+            threadPass& tp,
+            const particleI& p,
+            vector& fi,
+            vector& ti
+        ) const;
+
+        //- Contacts of particle p with the walls, summed into fi, ti
+        template<bool Clip, bool Roll>
+        inline void wallContacts
+        (
+            const contactData& s,
+            threadPass& tp,
+            const particleI& p,
+            vector& fi,
+            vector& ti
+        ) const;
+
+        //- All contacts of thread t's particle range
         template<bool Clip, bool Roll>
         void kernel(contactData& s, const int t) const;
 
