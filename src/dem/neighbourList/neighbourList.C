@@ -42,6 +42,32 @@ int stencil1D(const int c, const int nc, const bool periodic, int out[3])
     return n;
 }
 
+
+// The neighbour cell of ci at offset o, -1 outside the walls
+inline Foam::label cellAt
+(
+    const int ci[3],
+    const int o[3],
+    const int nc[3],
+    const Foam::boxDomain& domain
+)
+{
+    int cc[3];
+    for (int d = 0; d < 3; ++d)
+    {
+        cc[d] = ci[d] + o[d];
+        if (domain.periodic(d))
+        {
+            cc[d] = (cc[d] + nc[d]) % nc[d];
+        }
+        else if (cc[d] < 0 || cc[d] >= nc[d])
+        {
+            return -1;
+        }
+    }
+    return Foam::label(cc[0] + nc[0]*(cc[1] + nc[1]*cc[2]));
+}
+
 } // End anonymous namespace
 
 
@@ -80,6 +106,223 @@ void Foam::dem::neighbourList::partition() const
         threadStart_[t] = i;
     }
     threadStart_[nThreads] = max(n, 0);
+}
+
+
+void Foam::dem::neighbourList::bin
+(
+    const particleCloud& cloud,
+    const boxDomain& domain
+)
+{
+    const label n = cloud.size();
+    const vector& L = domain.L();
+
+    scalar rMax = 0;
+    for (const scalar r : cloud.radius)
+    {
+        rMax = max(rMax, r);
+    }
+
+    // Cells at least as large as the longest listed distance
+    const scalar rCell = 2*rMax + skin_;
+    scalar invH[3];
+    for (direction d = 0; d < 3; ++d)
+    {
+        nc_[d] = max(1, int(L[d]/rCell));
+        invH[d] = nc_[d]/L[d];
+    }
+    const label nCells = label(nc_[0])*nc_[1]*nc_[2];
+
+    // Half stencil (each pair seen once): the own cell (j > i) and the
+    // 13 cells ahead in (z, y, x) order. It needs 3 cells in each
+    // periodic direction (else a cell is ahead and behind at once);
+    // otherwise all 27 cells with j > i.
+    half_ = true;
+    for (direction d = 0; d < 3; ++d)
+    {
+        half_ = half_ && (!domain.periodic(d) || nc_[d] >= 3);
+    }
+
+    cellOf_.setSize(n);
+    cellStart_.setSize(nCells + 1);
+    cellStart_ = 0;
+    forAll(cellOf_, i)
+    {
+        int ic[3];
+        for (direction d = 0; d < 3; ++d)
+        {
+            ic[d] = min(max(int(cloud.x[i][d]*invH[d]), 0), nc_[d] - 1);
+        }
+        cellOf_[i] = ic[0] + nc_[0]*(ic[1] + nc_[1]*ic[2]);
+        ++cellStart_[cellOf_[i] + 1];
+    }
+    for (label c = 0; c < nCells; ++c)
+    {
+        cellStart_[c + 1] += cellStart_[c];
+    }
+
+    // Stable counting sort: particles listed cell by cell
+    cellList_.setSize(n);
+    {
+        labelList fill(SubList<label>(cellStart_, nCells));
+        forAll(cellOf_, i)
+        {
+            cellList_[fill[cellOf_[i]]++] = i;
+        }
+    }
+}
+
+
+void Foam::dem::neighbourList::sort(particleCloud& cloud)
+{
+    const label n = cloud.size();
+
+    cloud.reorder(cellList_);
+    for (vectorField& h : wallHistory_)
+    {
+        vectorField old(h);
+        forAll(cellList_, i)
+        {
+            h[i] = old[cellList_[i]];
+        }
+    }
+    labelList newCellOf(n);
+    forAll(cellList_, i)
+    {
+        newCellOf[i] = cellOf_[cellList_[i]];
+    }
+    cellOf_.transfer(newCellOf);
+    oldIndex_ = cellList_;
+    cellList_ = identity(n);
+}
+
+
+void Foam::dem::neighbourList::search
+(
+    const particleCloud& cloud,
+    const boxDomain& domain,
+    const label r0,
+    const label r1,
+    std::vector<label>& buf
+)
+{
+    const boxDomain::periodicImage image = domain.image();
+    const vector* __restrict__ x = cloud.x.cdata();
+    const scalar* __restrict__ r = cloud.radius.cdata();
+    const int* nc = nc_;
+
+    auto addIfClose = [&](const label i, const label j)
+    {
+        scalar dx = x[i].x() - x[j].x();
+        scalar dy = x[i].y() - x[j].y();
+        scalar dz = x[i].z() - x[j].z();
+        image(dx, dy, dz);
+        const scalar rc = r[i] + r[j] + skin_;
+        if (dx*dx + dy*dy + dz*dz < rc*rc)
+        {
+            buf.push_back(j);
+        }
+    };
+
+    for (label i = r0; i < r1; ++i)
+    {
+        const std::size_t start = buf.size();
+        const label c = cellOf_[i];
+        const int ci[3] =
+        {
+            int(c % nc[0]), int((c/nc[0]) % nc[1]), int(c/(nc[0]*nc[1]))
+        };
+
+        if (half_)
+        {
+            for (label p = cellStart_[c]; p < cellStart_[c + 1]; ++p)
+            {
+                const label j = cellList_[p];
+                if (j > i)
+                {
+                    addIfClose(i, j);
+                }
+            }
+            for (int oz = 0; oz <= 1; ++oz)
+            for (int oy = (oz ? -1 : 0); oy <= 1; ++oy)
+            for (int ox = (oz || oy ? -1 : 1); ox <= 1; ++ox)
+            {
+                const int o[3] = {ox, oy, oz};
+                const label cc = cellAt(ci, o, nc, domain);
+                if (cc < 0)
+                {
+                    continue;
+                }
+                for (label p = cellStart_[cc]; p < cellStart_[cc + 1]; ++p)
+                {
+                    addIfClose(i, cellList_[p]);
+                }
+            }
+        }
+        else
+        {
+            int sx[3], sy[3], sz[3];
+            const int nx = stencil1D(ci[0], nc[0], domain.periodic(0), sx);
+            const int ny = stencil1D(ci[1], nc[1], domain.periodic(1), sy);
+            const int nz = stencil1D(ci[2], nc[2], domain.periodic(2), sz);
+            for (int a = 0; a < nz; ++a)
+            for (int b = 0; b < ny; ++b)
+            for (int e = 0; e < nx; ++e)
+            {
+                const label cc = sx[e] + nc[0]*(sy[b] + nc[1]*sz[a]);
+                for (label p = cellStart_[cc]; p < cellStart_[cc + 1]; ++p)
+                {
+                    const label j = cellList_[p];
+                    if (j > i)
+                    {
+                        addIfClose(i, j);
+                    }
+                }
+            }
+        }
+        rowLength_[i] = label(buf.size() - start);
+    }
+}
+
+
+void Foam::dem::neighbourList::carryHistory(const label r0, const label r1)
+{
+    if (oldNbr_.empty())
+    {
+        return;
+    }
+
+    auto find = [&](const label a, const label b, vector& h)
+    {
+        for (label q = oldOffsets_[a]; q < oldOffsets_[a + 1]; ++q)
+        {
+            if (oldNbr_[q] == b)
+            {
+                h = oldHistory_[q];
+                return true;
+            }
+        }
+        return false;
+    };
+
+    for (label i = r0; i < r1; ++i)
+    {
+        const label a = oldIndex_[i];
+        for (label k = offsets_[i]; k < offsets_[i + 1]; ++k)
+        {
+            const label b = oldIndex_[nbr_[k]];
+            vector h;
+            if (find(a, b, h))
+            {
+                history_[k] = h;
+            }
+            else if (find(b, a, h))
+            {
+                history_[k] = -h;
+            }
+        }
+    }
 }
 
 
@@ -139,65 +382,11 @@ void Foam::dem::neighbourList::build
 )
 {
     const label n = cloud.size();
-    const vector& L = domain.L();
-    const boxDomain::periodicImage image = domain.image();
 
     // Cells, the counting sort and the particle sort: one thread
     #pragma omp single
     {
-        scalar rMax = 0;
-        for (const scalar r : cloud.radius)
-        {
-            rMax = max(rMax, r);
-        }
-
-        // Cells at least as large as the longest listed distance
-        const scalar rCell = 2*rMax + skin_;
-        scalar invH[3];
-        for (direction d = 0; d < 3; ++d)
-        {
-            nc_[d] = max(1, int(L[d]/rCell));
-            invH[d] = nc_[d]/L[d];
-        }
-        const label nCells = label(nc_[0])*nc_[1]*nc_[2];
-
-        // Half stencil (each pair seen once): the own cell (j > i) and the
-        // 13 cells ahead in (z, y, x) order. It needs 3 cells in each
-        // periodic direction (else a cell is ahead and behind at once);
-        // otherwise all 27 cells with j > i.
-        half_ = true;
-        for (direction d = 0; d < 3; ++d)
-        {
-            half_ = half_ && (!domain.periodic(d) || nc_[d] >= 3);
-        }
-
-        cellOf_.setSize(n);
-        cellStart_.setSize(nCells + 1);
-        cellStart_ = 0;
-        forAll(cellOf_, i)
-        {
-            int ic[3];
-            for (direction d = 0; d < 3; ++d)
-            {
-                ic[d] = min(max(int(cloud.x[i][d]*invH[d]), 0), nc_[d] - 1);
-            }
-            cellOf_[i] = ic[0] + nc_[0]*(ic[1] + nc_[1]*ic[2]);
-            ++cellStart_[cellOf_[i] + 1];
-        }
-        for (label c = 0; c < nCells; ++c)
-        {
-            cellStart_[c + 1] += cellStart_[c];
-        }
-
-        // Stable counting sort: particles listed cell by cell
-        cellList_.setSize(n);
-        {
-            labelList fill(SubList<label>(cellStart_, nCells));
-            forAll(cellOf_, i)
-            {
-                cellList_[fill[cellOf_[i]]++] = i;
-            }
-        }
+        bin(cloud, domain);
 
         // Keep the old list (old indices) for the history transfer
         oldOffsets_ = std::move(offsets_);
@@ -209,23 +398,7 @@ void Foam::dem::neighbourList::build
 
         if (sortInterval_ > 0 && nBuilds_ % sortInterval_ == 0)
         {
-            cloud.reorder(cellList_);
-            for (vectorField& h : wallHistory_)
-            {
-                vectorField old(h);
-                forAll(cellList_, i)
-                {
-                    h[i] = old[cellList_[i]];
-                }
-            }
-            labelList newCellOf(n);
-            forAll(cellList_, i)
-            {
-                newCellOf[i] = cellOf_[cellList_[i]];
-            }
-            cellOf_.transfer(newCellOf);
-            oldIndex_ = cellList_;
-            cellList_ = identity(n);
+            sort(cloud);
         }
 
         rowBuffer_.resize(omp_get_num_threads());
@@ -238,105 +411,10 @@ void Foam::dem::neighbourList::build
     const label r0 = label((long(n)*t)/nT);
     const label r1 = label((long(n)*(t + 1))/nT);
 
-    const vector* __restrict__ x = cloud.x.cdata();
-    const scalar* __restrict__ r = cloud.radius.cdata();
-    const int* nc = nc_;
-
     // Rows r0 .. r1 - 1 into this thread's buffer
     std::vector<label>& buf = rowBuffer_[t];
     buf.clear();
-    {
-        auto addIfClose = [&](const label i, const label j)
-        {
-            scalar dx = x[i].x() - x[j].x();
-            scalar dy = x[i].y() - x[j].y();
-            scalar dz = x[i].z() - x[j].z();
-            image(dx, dy, dz);
-            const scalar rc = r[i] + r[j] + skin_;
-            if (dx*dx + dy*dy + dz*dz < rc*rc)
-            {
-                buf.push_back(j);
-            }
-        };
-
-        // The neighbour cell at offset o, -1 outside the walls
-        auto cellAt = [&](const int ci[3], const int o[3])
-        {
-            int cc[3];
-            for (int d = 0; d < 3; ++d)
-            {
-                cc[d] = ci[d] + o[d];
-                if (domain.periodic(d))
-                {
-                    cc[d] = (cc[d] + nc[d]) % nc[d];
-                }
-                else if (cc[d] < 0 || cc[d] >= nc[d])
-                {
-                    return label(-1);
-                }
-            }
-            return label(cc[0] + nc[0]*(cc[1] + nc[1]*cc[2]));
-        };
-
-        for (label i = r0; i < r1; ++i)
-        {
-            const std::size_t start = buf.size();
-            const label c = cellOf_[i];
-            const int ci[3] =
-            {
-                int(c % nc[0]), int((c/nc[0]) % nc[1]), int(c/(nc[0]*nc[1]))
-            };
-
-            if (half_)
-            {
-                for (label p = cellStart_[c]; p < cellStart_[c + 1]; ++p)
-                {
-                    const label j = cellList_[p];
-                    if (j > i)
-                    {
-                        addIfClose(i, j);
-                    }
-                }
-                for (int oz = 0; oz <= 1; ++oz)
-                for (int oy = (oz ? -1 : 0); oy <= 1; ++oy)
-                for (int ox = (oz || oy ? -1 : 1); ox <= 1; ++ox)
-                {
-                    const int o[3] = {ox, oy, oz};
-                    const label cc = cellAt(ci, o);
-                    if (cc < 0)
-                    {
-                        continue;
-                    }
-                    for (label p = cellStart_[cc]; p < cellStart_[cc + 1]; ++p)
-                    {
-                        addIfClose(i, cellList_[p]);
-                    }
-                }
-            }
-            else
-            {
-                int sx[3], sy[3], sz[3];
-                const int nx = stencil1D(ci[0], nc[0], domain.periodic(0), sx);
-                const int ny = stencil1D(ci[1], nc[1], domain.periodic(1), sy);
-                const int nz = stencil1D(ci[2], nc[2], domain.periodic(2), sz);
-                for (int a = 0; a < nz; ++a)
-                for (int b = 0; b < ny; ++b)
-                for (int e = 0; e < nx; ++e)
-                {
-                    const label cc = sx[e] + nc[0]*(sy[b] + nc[1]*sz[a]);
-                    for (label p = cellStart_[cc]; p < cellStart_[cc + 1]; ++p)
-                    {
-                        const label j = cellList_[p];
-                        if (j > i)
-                        {
-                            addIfClose(i, j);
-                        }
-                    }
-                }
-            }
-            rowLength_[i] = label(buf.size() - start);
-        }
-    }
+    search(cloud, domain, r0, r1, buf);
 
     #pragma omp barrier
     #pragma omp single
@@ -350,42 +428,9 @@ void Foam::dem::neighbourList::build
     }
 
     // Copy the rows, then move the history of the pairs that were in
-    // contact: a pair (a, b) of the old list is in the row of a or of b
+    // contact
     std::copy(buf.begin(), buf.end(), nbr_.begin() + offsets_[r0]);
-
-    if (!oldNbr_.empty())
-    {
-        auto find = [&](const label a, const label b, vector& h)
-        {
-            for (label q = oldOffsets_[a]; q < oldOffsets_[a + 1]; ++q)
-            {
-                if (oldNbr_[q] == b)
-                {
-                    h = oldHistory_[q];
-                    return true;
-                }
-            }
-            return false;
-        };
-
-        for (label i = r0; i < r1; ++i)
-        {
-            const label a = oldIndex_[i];
-            for (label k = offsets_[i]; k < offsets_[i + 1]; ++k)
-            {
-                const label b = oldIndex_[nbr_[k]];
-                vector h;
-                if (find(a, b, h))
-                {
-                    history_[k] = h;
-                }
-                else if (find(b, a, h))
-                {
-                    history_[k] = -h;
-                }
-            }
-        }
-    }
+    carryHistory(r0, r1);
 
     #pragma omp barrier
     #pragma omp single

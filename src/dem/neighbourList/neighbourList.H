@@ -27,6 +27,12 @@ Description
     cell order), so that neighbours are close in memory; indices change
     then, ids do not.
 
+    A build runs in steps: bin (cells and the counting sort), sort (every
+    sortInterval builds), search (each thread its share of the rows into
+    its own buffer), the offsets, and carry history (each thread its
+    rows). The steps on shared data run on one thread (omp single) between
+    barriers, so build() is called by all threads of a region or serially.
+
     The list also partitions the particles between threads (contiguous
     index ranges of about equal pair counts): each thread applies the
     forces of its pairs to the particles of its range directly and keeps
@@ -114,6 +120,32 @@ class neighbourList
 
         //- Compute threadStart_ for the current thread count
         void partition() const;
+
+
+        // Steps of a build
+
+            //- Cells of at least the longest listed distance, the cell of
+            //  each particle and the counting sort (cellStart_, cellList_)
+            void bin(const particleCloud& cloud, const boxDomain& domain);
+
+            //- Reorder the particles and their wall histories in cell
+            //  order; oldIndex_ keeps where each one was
+            void sort(particleCloud& cloud);
+
+            //- Neighbours of the rows r0 .. r1 - 1 into buf and their
+            //  lengths into rowLength_ (half or full stencil)
+            void search
+            (
+                const particleCloud& cloud,
+                const boxDomain& domain,
+                const label r0,
+                const label r1,
+                std::vector<label>& buf
+            );
+
+            //- Move the history of the rows r0 .. r1 - 1 from the old
+            //  list: a pair (a, b) of it is in the row of a or of b
+            void carryHistory(const label r0, const label r1);
 
 
 public:
