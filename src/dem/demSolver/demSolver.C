@@ -32,6 +32,58 @@ void forParticleBlocks(Cloud& c, Action act)
     act("externalTorque", c.torqueExt);
 }
 
+
+// The half kick of one particle: v += dt/2 (F + F_ext)/m, omega += dt/2
+// (T + T_ext)/I, the external part only where it may be non-zero. The
+// same code in both half kicks of a step (the first one fused with the
+// drift, particle by particle)
+struct halfKick
+{
+    Foam::vector* __restrict__ v;
+    Foam::vector* __restrict__ w;
+    const Foam::vector* __restrict__ f;
+    const Foam::vector* __restrict__ tq;
+    const Foam::scalar* __restrict__ invM;
+    const Foam::scalar* __restrict__ invI;
+    const Foam::vector* __restrict__ fExt;
+    const Foam::vector* __restrict__ tExt;
+    const Foam::scalar hdt;
+    const bool external;
+
+    halfKick
+    (
+        Foam::dem::particleCloud& c,
+        const Foam::scalar hdt,
+        const bool external
+    )
+    :
+        v(c.v.data()),
+        w(c.omega.data()),
+        f(c.f.cdata()),
+        tq(c.torque.cdata()),
+        invM(c.invMass.cdata()),
+        invI(c.invInertia.cdata()),
+        fExt(c.fExt.cdata()),
+        tExt(c.torqueExt.cdata()),
+        hdt(hdt),
+        external(external)
+    {}
+
+    inline void operator()(const Foam::label i) const
+    {
+        if (external)
+        {
+            v[i] += (hdt*invM[i])*(f[i] + fExt[i]);
+            w[i] += (hdt*invI[i])*(tq[i] + tExt[i]);
+        }
+        else
+        {
+            v[i] += (hdt*invM[i])*f[i];
+            w[i] += (hdt*invI[i])*tq[i];
+        }
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -128,6 +180,137 @@ void Foam::dem::demSolver::checkExternal()
             external_ = true;
             return;
         }
+    }
+}
+
+
+void Foam::dem::demSolver::setArrays
+(
+    contactData& s,
+    List<vector*>& wallHist
+)
+{
+    s.n = cloud_.size();
+    s.x = cloud_.x.cdata();
+    s.v = cloud_.v.cdata();
+    s.omega = cloud_.omega.cdata();
+    s.radius = cloud_.radius.cdata();
+    s.mass = cloud_.mass.cdata();
+    s.f = cloud_.f.data();
+    s.torque = cloud_.torque.data();
+    s.offsets = list_->offsets();
+    s.nbr = list_->nbr();
+    s.history = list_->history();
+    s.threadStart = &list_->threadStart();
+    forAll(wallHist, wi)
+    {
+        wallHist[wi] = list_->wallHistory(wi).data();
+    }
+    s.wallHistory = wallHist.cdata();
+}
+
+
+Foam::scalar Foam::dem::demSolver::kickDrift
+(
+    const label i0,
+    const label i1,
+    const scalar dt
+)
+{
+    const vector L = domain_->L();
+    const bool px = domain_->periodic(0);
+    const bool py = domain_->periodic(1);
+    const bool pz = domain_->periodic(2);
+    vector* __restrict__ x = cloud_.x.data();
+    const vector* __restrict__ x0 = list_->x0().cdata();
+    const boxDomain::periodicImage image = domain_->image();
+    const halfKick kickI(cloud_, 0.5*dt, external_);
+
+    scalar dmax = 0;
+    for (label i = i0; i < i1; ++i)
+    {
+        kickI(i);
+
+        vector xi(x[i] + dt*kickI.v[i]);
+        if (px)
+        {
+            if (xi.x() < 0) xi.x() += L.x();
+            else if (xi.x() >= L.x()) xi.x() -= L.x();
+        }
+        if (py)
+        {
+            if (xi.y() < 0) xi.y() += L.y();
+            else if (xi.y() >= L.y()) xi.y() -= L.y();
+        }
+        if (pz)
+        {
+            if (xi.z() < 0) xi.z() += L.z();
+            else if (xi.z() >= L.z()) xi.z() -= L.z();
+        }
+        x[i] = xi;
+
+        scalar ddx = xi.x() - x0[i].x();
+        scalar ddy = xi.y() - x0[i].y();
+        scalar ddz = xi.z() - x0[i].z();
+        image(ddx, ddy, ddz);
+        dmax = std::max(dmax, ddx*ddx + ddy*ddy + ddz*ddz);
+    }
+    return dmax;
+}
+
+
+bool Foam::dem::demSolver::listExpired(const std::vector<scalar>& d2) const
+{
+    scalar dm = 0;
+    for (const scalar d : d2)
+    {
+        dm = std::max(dm, d);
+    }
+    return dm > sqr(0.5*list_->skin());
+}
+
+
+void Foam::dem::demSolver::initForces
+(
+    const contactData& s,
+    const label i0,
+    const label i1
+) const
+{
+    const vector g = gravity_;
+    vector* __restrict__ f = s.f;
+    vector* __restrict__ tq = s.torque;
+    const scalar* __restrict__ m = s.mass;
+    if (g != vector::zero)
+    {
+        for (label i = i0; i < i1; ++i)
+        {
+            f[i] = m[i]*g;
+            tq[i] = Zero;
+        }
+    }
+    else
+    {
+        for (label i = i0; i < i1; ++i)
+        {
+            f[i] = Zero;
+            tq[i] = Zero;
+        }
+    }
+}
+
+
+void Foam::dem::demSolver::kick
+(
+    const label i0,
+    const label i1,
+    const scalar hdt
+)
+{
+    const halfKick kickI(cloud_, hdt, external_);
+    for (label i = i0; i < i1; ++i)
+    {
+        kickI(i);
     }
 }
 
@@ -238,40 +421,13 @@ void Foam::dem::demSolver::initialise()
 
 void Foam::dem::demSolver::step(const scalar dt)
 {
-    const scalar hdt = 0.5*dt;
-    const vector L = domain_->L();
-    const bool px = domain_->periodic(0);
-    const bool py = domain_->periodic(1);
-    const bool pz = domain_->periodic(2);
-    const scalar halfSkin2 = sqr(0.5*list_->skin());
-    const vector g = gravity_;
     const label nWalls = wallAxis_.size();
 
     // The kernel's view of the arrays (refreshed after a rebuild, which
     // reorders the particles)
     List<vector*> wallHist(nWalls);
     contactData s;
-    auto setArrays = [&]()
-    {
-        s.n = cloud_.size();
-        s.x = cloud_.x.cdata();
-        s.v = cloud_.v.cdata();
-        s.omega = cloud_.omega.cdata();
-        s.radius = cloud_.radius.cdata();
-        s.mass = cloud_.mass.cdata();
-        s.f = cloud_.f.data();
-        s.torque = cloud_.torque.data();
-        s.offsets = list_->offsets();
-        s.nbr = list_->nbr();
-        s.history = list_->history();
-        s.threadStart = &list_->threadStart();
-        forAll(wallHist, wi)
-        {
-            wallHist[wi] = list_->wallHistory(wi).data();
-        }
-        s.wallHistory = wallHist.cdata();
-    };
-    setArrays();
+    setArrays(s, wallHist);
     s.image = domain_->image();
     s.nWalls = nWalls;
     s.wallAxis = wallAxis_.cdata();
@@ -299,70 +455,15 @@ void Foam::dem::demSolver::step(const scalar dt)
 
         if (dt > 0)
         {
-            const label i0 = (*s.threadStart)[t];
-            const label i1 = (*s.threadStart)[t + 1];
-            vector* __restrict__ x = cloud_.x.data();
-            vector* __restrict__ v = cloud_.v.data();
-            vector* __restrict__ w = cloud_.omega.data();
-            const vector* __restrict__ f = cloud_.f.cdata();
-            const vector* __restrict__ tq = cloud_.torque.cdata();
-            const scalar* __restrict__ invM = cloud_.invMass.cdata();
-            const scalar* __restrict__ invI = cloud_.invInertia.cdata();
-            const vector* __restrict__ x0 = list_->x0().cdata();
-            const boxDomain::periodicImage image = s.image;
-
-            const vector* __restrict__ fExt = cloud_.fExt.cdata();
-            const vector* __restrict__ tExt = cloud_.torqueExt.cdata();
-
-            // First half kick, drift, wrap; displacement since the build
-            scalar dmax = 0;
-            for (label i = i0; i < i1; ++i)
-            {
-                if (external_)
-                {
-                    v[i] += (hdt*invM[i])*(f[i] + fExt[i]);
-                    w[i] += (hdt*invI[i])*(tq[i] + tExt[i]);
-                }
-                else
-                {
-                    v[i] += (hdt*invM[i])*f[i];
-                    w[i] += (hdt*invI[i])*tq[i];
-                }
-                vector xi(x[i] + dt*v[i]);
-                if (px)
-                {
-                    if (xi.x() < 0) xi.x() += L.x();
-                    else if (xi.x() >= L.x()) xi.x() -= L.x();
-                }
-                if (py)
-                {
-                    if (xi.y() < 0) xi.y() += L.y();
-                    else if (xi.y() >= L.y()) xi.y() -= L.y();
-                }
-                if (pz)
-                {
-                    if (xi.z() < 0) xi.z() += L.z();
-                    else if (xi.z() >= L.z()) xi.z() -= L.z();
-                }
-                x[i] = xi;
-
-                scalar ddx = xi.x() - x0[i].x();
-                scalar ddy = xi.y() - x0[i].y();
-                scalar ddz = xi.z() - x0[i].z();
-                image(ddx, ddy, ddz);
-                dmax = std::max(dmax, ddx*ddx + ddy*ddy + ddz*ddz);
-            }
-            d2[t] = dmax;
+            d2[t] = kickDrift
+            (
+                (*s.threadStart)[t], (*s.threadStart)[t + 1], dt
+            );
 
             #pragma omp barrier
             #pragma omp single
             {
-                scalar dm = 0;
-                for (const scalar d : d2)
-                {
-                    dm = std::max(dm, d);
-                }
-                rebuild = (dm > halfSkin2);
+                rebuild = listExpired(d2);
                 forAll(wallDisplacement_, wi)
                 {
                     wallDisplacement_[wi] += dt*wallU_[wi];
@@ -375,36 +476,14 @@ void Foam::dem::demSolver::step(const scalar dt)
                 list_->build(cloud_, *domain_);
                 #pragma omp single
                 {
-                    setArrays();
+                    setArrays(s, wallHist);
                 }
             }
         }
 
         // Forces: gravity on the own range, then contacts (the external
         // forces are added in the kicks, see the class description)
-        {
-            const label i0 = (*s.threadStart)[t];
-            const label i1 = (*s.threadStart)[t + 1];
-            vector* __restrict__ f = s.f;
-            vector* __restrict__ tq = s.torque;
-            const scalar* __restrict__ m = s.mass;
-            if (g != vector::zero)
-            {
-                for (label i = i0; i < i1; ++i)
-                {
-                    f[i] = m[i]*g;
-                    tq[i] = Zero;
-                }
-            }
-            else
-            {
-                for (label i = i0; i < i1; ++i)
-                {
-                    f[i] = Zero;
-                    tq[i] = Zero;
-                }
-            }
-        }
+        initForces(s, (*s.threadStart)[t], (*s.threadStart)[t + 1]);
 
         model_->threadForces(s, t);
 
@@ -414,30 +493,7 @@ void Foam::dem::demSolver::step(const scalar dt)
 
         if (dt > 0)
         {
-            // Second half kick
-            const label i0 = (*s.threadStart)[t];
-            const label i1 = (*s.threadStart)[t + 1];
-            vector* __restrict__ v = cloud_.v.data();
-            vector* __restrict__ w = cloud_.omega.data();
-            const vector* __restrict__ f = s.f;
-            const vector* __restrict__ tq = s.torque;
-            const scalar* __restrict__ invM = cloud_.invMass.cdata();
-            const scalar* __restrict__ invI = cloud_.invInertia.cdata();
-            const vector* __restrict__ fExt = cloud_.fExt.cdata();
-            const vector* __restrict__ tExt = cloud_.torqueExt.cdata();
-            for (label i = i0; i < i1; ++i)
-            {
-                if (external_)
-                {
-                    v[i] += (hdt*invM[i])*(f[i] + fExt[i]);
-                    w[i] += (hdt*invI[i])*(tq[i] + tExt[i]);
-                }
-                else
-                {
-                    v[i] += (hdt*invM[i])*f[i];
-                    w[i] += (hdt*invI[i])*tq[i];
-                }
-            }
+            kick((*s.threadStart)[t], (*s.threadStart)[t + 1], 0.5*dt);
         }
     };
 

@@ -28,6 +28,12 @@ Description
     over the pairs of the lightest and the heaviest particles and of these
     with each wall.
 
+    A step is one parallel region (none for one thread) in named steps:
+    kickDrift (first half kick, drift, wrap, displacement since the build),
+    listExpired (the rebuild decision), the build if due, initForces
+    (gravity), the contact model's threadForces and applySpills, and kick
+    (the second half kick, the same code as the first).
+
 SourceFiles
     demSolver.C
 
@@ -110,6 +116,34 @@ class demSolver
 
         //- external_ from the current external forces and torques
         void checkExternal();
+
+
+        // Steps of step()
+
+            //- The kernel's view of the particle and list arrays (again
+            //  after a rebuild, which reorders the particles)
+            void setArrays(contactData& s, List<vector*>& wallHist);
+
+            //- First half kick and drift of the particles i0 .. i1 - 1,
+            //  periodic positions wrapped; returns their largest
+            //  displacement squared since the last build
+            scalar kickDrift(const label i0, const label i1, const scalar dt);
+
+            //- Some particle moved more than skin/2 since the last build
+            //  (d2: the largest displacements squared of the threads)
+            bool listExpired(const std::vector<scalar>& d2) const;
+
+            //- Forces of i0 .. i1 - 1 set to gravity, torques to zero,
+            //  before the contacts add theirs
+            void initForces
+            (
+                const contactData& s,
+                const label i0,
+                const label i1
+            ) const;
+
+            //- Second half kick of the particles i0 .. i1 - 1
+            void kick(const label i0, const label i1, const scalar hdt);
 
 
 public:
