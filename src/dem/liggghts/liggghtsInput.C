@@ -64,55 +64,63 @@ Foam::dem::liggghtsInput::liggghtsInput(const demSolver& solver)
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::dem::liggghtsInput::write
-(
-    const fileName& dir,
-    const settings& s
-) const
+const Foam::dem::contactModels::linear&
+Foam::dem::liggghtsInput::linearContact() const
 {
-    typedef contactModels::linear linearModel;
-    const linearModel& lin = dynamic_cast<const linearModel&>(solver_.model());
+    return dynamic_cast<const contactModels::linear&>(solver_.model());
+}
+
+
+void Foam::dem::liggghtsInput::writeData(const fileName& file) const
+{
     const boxDomain& d = solver_.domain();
     const particleCloud& c = solver_.cloud();
     const label nTypes = 1 + d.walls().size();
     const label n = c.size();
 
-    mkDir(dir);
-
-    // Data file, particles in id order (LIGGGHTS ids from 1)
+    // Particles in id order (LIGGGHTS ids from 1)
+    labelList at(n);
+    forAll(c.id, i)
     {
-        labelList at(n);
-        forAll(c.id, i)
-        {
-            at[c.id[i]] = i;
-        }
-        OFstream os(dir/"data.lmp");
-        os.precision(17);
-        os  << "LIGGGHTS data file written by lbmDemFoam" << nl << nl
-            << n << " atoms" << nl
-            << nTypes << " atom types" << nl << nl
-            << "0 " << d.L().x() << " xlo xhi" << nl
-            << "0 " << d.L().y() << " ylo yhi" << nl
-            << "0 " << d.L().z() << " zlo zhi" << nl << nl
-            << "Atoms" << nl << nl;
-        forAll(at, k)
-        {
-            const label i = at[k];
-            os  << k + 1 << " 1 " << 2*c.radius[i] << " " << solver_.rho()
-                << " " << c.x[i].x() << " " << c.x[i].y() << " "
-                << c.x[i].z() << nl;
-        }
-        os  << nl << "Velocities" << nl << nl;
-        forAll(at, k)
-        {
-            const label i = at[k];
-            os  << k + 1 << " " << c.v[i].x() << " " << c.v[i].y() << " "
-                << c.v[i].z() << " " << c.omega[i].x() << " "
-                << c.omega[i].y() << " " << c.omega[i].z() << nl;
-        }
+        at[c.id[i]] = i;
     }
+    OFstream os(file);
+    os.precision(17);
+    os  << "LIGGGHTS data file written by lbmDemFoam" << nl << nl
+        << n << " atoms" << nl
+        << nTypes << " atom types" << nl << nl
+        << "0 " << d.L().x() << " xlo xhi" << nl
+        << "0 " << d.L().y() << " ylo yhi" << nl
+        << "0 " << d.L().z() << " zlo zhi" << nl << nl
+        << "Atoms" << nl << nl;
+    forAll(at, k)
+    {
+        const label i = at[k];
+        os  << k + 1 << " 1 " << 2*c.radius[i] << " " << solver_.rho()
+            << " " << c.x[i].x() << " " << c.x[i].y() << " "
+            << c.x[i].z() << nl;
+    }
+    os  << nl << "Velocities" << nl << nl;
+    forAll(at, k)
+    {
+        const label i = at[k];
+        os  << k + 1 << " " << c.v[i].x() << " " << c.v[i].y() << " "
+            << c.v[i].z() << " " << c.omega[i].x() << " "
+            << c.omega[i].y() << " " << c.omega[i].z() << nl;
+    }
+}
+
+
+void Foam::dem::liggghtsInput::writeProperties
+(
+    Ostream& os,
+    const bool rolling
+) const
+{
+    const contactModels::linear& lin = linearContact();
+    const label nTypes = 1 + solver_.domain().walls().size();
 
     // Per type pair property: particles (1), walls (2, ...)
     auto pairParams = [&](const label a, const label b)
@@ -120,7 +128,7 @@ void Foam::dem::liggghtsInput::write
         const label w = max(a, b) - 1;
         return w < 0 ? lin.pairParams() : lin.wallParams(w);
     };
-    auto property = [&](Ostream& os, const word& name, auto value)
+    auto property = [&](const word& name, auto value)
     {
         os  << "fix m_" << name << " all property/global " << name
             << " peratomtypepair " << nTypes;
@@ -134,76 +142,39 @@ void Foam::dem::liggghtsInput::write
         os  << nl;
     };
 
-    const auto& pp = lin.pairParams();
-    bool tangentialDamping = pp.gtRatio > 0;
-    bool rolling = pp.muRoll > 0;
-    forAll(d.walls(), wi)
-    {
-        tangentialDamping = tangentialDamping || lin.wallParams(wi).gtRatio > 0;
-        rolling = rolling || lin.wallParams(wi).muRoll > 0;
-    }
-
-    string model
-    (
-        "model hooke/stiffness tangential history"
-    );
-    if (rolling)
-    {
-        model += " rolling_friction cdt";
-    }
-    // Model settings follow the wall arguments in fix wall/gran
-    const string modelSettings
-    (
-        string("tangential_damping ") + (tangentialDamping ? "on" : "off")
-      + " limitForce " + (lin.clipNormalForce() ? "on" : "off")
-    );
-
-    OFstream os(dir/"in.lmp");
-    os.precision(12);
-    os  << "# LIGGGHTS input written by lbmDemFoam (the same set-up as the"
-        << " case)" << nl
-        << "atom_style sphere" << nl
-        << "atom_modify map array" << nl
-        << "boundary";
-    for (direction k = 0; k < 3; ++k)
-    {
-        os  << (d.periodic(k) ? " p" : " f");
-    }
-    os  << nl
-        << "newton off" << nl
-        << "communicate single vel yes" << nl
-        << "units si" << nl
-        << "read_data data.lmp" << nl
-        << "neighbor " << solver_.neighbours().skin() << " bin" << nl
-        << "neigh_modify delay 0" << nl << nl;
-
-    property(os, "kn", [&](label a, label b) { return pairParams(a, b).kn; });
-    property(os, "kt", [&](label a, label b) { return pairParams(a, b).kt; });
-    property(os, "gamman", [&](label a, label b) { return gammaN_(a, b); });
+    property("kn", [&](label a, label b) { return pairParams(a, b).kn; });
+    property("kt", [&](label a, label b) { return pairParams(a, b).kt; });
+    property("gamman", [&](label a, label b) { return gammaN_(a, b); });
     property
     (
-        os, "gammat",
+        "gammat",
         [&](label a, label b) { return pairParams(a, b).gtRatio*gammaN_(a, b); }
     );
     property
     (
-        os, "coefficientFriction",
+        "coefficientFriction",
         [&](label a, label b) { return pairParams(a, b).mu; }
     );
     if (rolling)
     {
         property
         (
-            os, "coefficientRollingFriction",
+            "coefficientRollingFriction",
             [&](label a, label b) { return pairParams(a, b).muRoll; }
         );
     }
+}
 
-    os  << nl << "pair_style gran " << model.c_str() << " "
-        << modelSettings.c_str() << nl
-        << "pair_coeff * *" << nl
-        << "timestep " << solver_.deltaT() << nl
-        << "fix integr all nve/sphere" << nl;
+
+void Foam::dem::liggghtsInput::writeWalls
+(
+    Ostream& os,
+    const string& model,
+    const string& modelSettings,
+    const bool timing
+) const
+{
+    const boxDomain& d = solver_.domain();
 
     forAll(d.walls(), wi)
     {
@@ -233,53 +204,127 @@ void Foam::dem::liggghtsInput::write
             os  << " shear " << boxDomain::directionNames[k].c_str() << " "
                 << w.U[k];
         }
-        os  << (s.timing ? "" : " store_force yes") << " "
+        os  << (timing ? "" : " store_force yes") << " "
             << modelSettings.c_str() << nl;
     }
+}
+
+
+void Foam::dem::liggghtsInput::writeOutputs
+(
+    Ostream& os,
+    const settings& s
+) const
+{
+    os  << "compute cont all contact/atom" << nl
+        << "compute csum all reduce sum c_cont" << nl;
+    string columns;
+    for (const boxDomain::wall& w : solver_.domain().walls())
+    {
+        const word id("wall_" + w.name);
+        os  << "compute f_" << w.name.c_str() << " all reduce sum f_force_"
+            << id.c_str() << "[1] f_force_" << id.c_str() << "[2] f_force_"
+            << id.c_str() << "[3]" << nl;
+        for (const char* k : {"[1]", "[2]", "[3]"})
+        {
+            columns += " c_f_" + w.name + k;
+        }
+    }
+    columns += " c_csum";
+    os  << "fix plates all ave/time " << s.sampleInterval << " "
+        << max(label(1), s.writeInterval/s.sampleInterval) << " "
+        << s.writeInterval << columns.c_str()
+        << " file liggghts_plates.dat" << nl;
+
+    if (s.track.size())
+    {
+        string line("\"${step}");
+        for (const label id : s.track)
+        {
+            const word k(Foam::name(id + 1));
+            for (const char* q : {"x", "y", "z", "vx", "vy", "vz",
+                                  "omegax", "omegay", "omegaz"})
+            {
+                os  << "variable t" << q << k.c_str() << " equal "
+                    << q << "[" << k.c_str() << "]" << nl;
+                line += string(" ${t") + q + k + "}";
+            }
+        }
+        line += "\"";
+        os  << "variable step equal step" << nl
+            << "fix track all print 1 " << line.c_str()
+            << " file liggghts_track.dat screen no" << nl;
+    }
+}
+
+
+void Foam::dem::liggghtsInput::writeScript
+(
+    const fileName& file,
+    const settings& s
+) const
+{
+    const contactModels::linear& lin = linearContact();
+    const boxDomain& d = solver_.domain();
+
+    const auto& pp = lin.pairParams();
+    bool tangentialDamping = pp.gtRatio > 0;
+    bool rolling = pp.muRoll > 0;
+    forAll(d.walls(), wi)
+    {
+        tangentialDamping = tangentialDamping || lin.wallParams(wi).gtRatio > 0;
+        rolling = rolling || lin.wallParams(wi).muRoll > 0;
+    }
+
+    string model
+    (
+        "model hooke/stiffness tangential history"
+    );
+    if (rolling)
+    {
+        model += " rolling_friction cdt";
+    }
+    // Model settings follow the wall arguments in fix wall/gran
+    const string modelSettings
+    (
+        string("tangential_damping ") + (tangentialDamping ? "on" : "off")
+      + " limitForce " + (lin.clipNormalForce() ? "on" : "off")
+    );
+
+    OFstream os(file);
+    os.precision(12);
+    os  << "# LIGGGHTS input written by lbmDemFoam (the same set-up as the"
+        << " case)" << nl
+        << "atom_style sphere" << nl
+        << "atom_modify map array" << nl
+        << "boundary";
+    for (direction k = 0; k < 3; ++k)
+    {
+        os  << (d.periodic(k) ? " p" : " f");
+    }
+    os  << nl
+        << "newton off" << nl
+        << "communicate single vel yes" << nl
+        << "units si" << nl
+        << "read_data data.lmp" << nl
+        << "neighbor " << solver_.neighbours().skin() << " bin" << nl
+        << "neigh_modify delay 0" << nl << nl;
+
+    writeProperties(os, rolling);
+
+    os  << nl << "pair_style gran " << model.c_str() << " "
+        << modelSettings.c_str() << nl
+        << "pair_coeff * *" << nl
+        << "timestep " << solver_.deltaT() << nl
+        << "fix integr all nve/sphere" << nl;
+
+    writeWalls(os, model, modelSettings, s.timing);
 
     os  << nl << "thermo " << s.thermoInterval << nl;
 
     if (!s.timing)
     {
-        os  << "compute cont all contact/atom" << nl
-            << "compute csum all reduce sum c_cont" << nl;
-        string columns;
-        for (const boxDomain::wall& w : d.walls())
-        {
-            const word id("wall_" + w.name);
-            os  << "compute f_" << w.name.c_str() << " all reduce sum f_force_"
-                << id.c_str() << "[1] f_force_" << id.c_str() << "[2] f_force_"
-                << id.c_str() << "[3]" << nl;
-            for (const char* k : {"[1]", "[2]", "[3]"})
-            {
-                columns += " c_f_" + w.name + k;
-            }
-        }
-        columns += " c_csum";
-        os  << "fix plates all ave/time " << s.sampleInterval << " "
-            << max(label(1), s.writeInterval/s.sampleInterval) << " "
-            << s.writeInterval << columns.c_str()
-            << " file liggghts_plates.dat" << nl;
-
-        if (s.track.size())
-        {
-            string line("\"${step}");
-            for (const label id : s.track)
-            {
-                const word k(Foam::name(id + 1));
-                for (const char* q : {"x", "y", "z", "vx", "vy", "vz",
-                                      "omegax", "omegay", "omegaz"})
-                {
-                    os  << "variable t" << q << k.c_str() << " equal "
-                        << q << "[" << k.c_str() << "]" << nl;
-                    line += string(" ${t") + q + k + "}";
-                }
-            }
-            line += "\"";
-            os  << "variable step equal step" << nl
-                << "fix track all print 1 " << line.c_str()
-                << " file liggghts_track.dat screen no" << nl;
-        }
+        writeOutputs(os, s);
     }
 
     os  << "thermo_style custom step atoms ke" << nl;
@@ -288,6 +333,20 @@ void Foam::dem::liggghtsInput::write
         os  << "run " << s.warmupSteps << nl;
     }
     os  << "run " << s.nSteps << nl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::dem::liggghtsInput::write
+(
+    const fileName& dir,
+    const settings& s
+) const
+{
+    mkDir(dir);
+    writeData(dir/"data.lmp");
+    writeScript(dir/"in.lmp", s);
 }
 
 

@@ -30,6 +30,10 @@ Description
     of the wall forces on the particles and of the contact count, as
     fix ave/time) and liggghts_track.dat (chosen particles every step).
 
+    write() writes the data file (writeData) and the script (writeScript:
+    the header, the type-pair properties, the pair style, the walls, the
+    outputs and the runs).
+
 SourceFiles
     liggghtsInput.C
 
@@ -46,6 +50,11 @@ namespace Foam
 {
 namespace dem
 {
+
+namespace contactModels
+{
+    class linear;
+}
 
 /*---------------------------------------------------------------------------*\
                         Class liggghtsInput Declaration
@@ -84,6 +93,33 @@ private:
 
     //- gamman of each type pair (1 + nWalls types)
     scalarSquareMatrix gammaN_;
+
+
+    // Private Member Functions
+
+        //- The solver's contact model (linear, checked at construction)
+        const contactModels::linear& linearContact() const;
+
+        //- The data file: box, particles and their velocities
+        void writeData(const fileName& file) const;
+
+        //- The input script, in the sections below
+        void writeScript(const fileName& file, const settings& s) const;
+
+        //- Contact parameters per type pair (fix property/global)
+        void writeProperties(Ostream& os, const bool rolling) const;
+
+        //- One fix wall/gran per wall (a moving one with 'shear')
+        void writeWalls
+        (
+            Ostream& os,
+            const string& model,
+            const string& modelSettings,
+            const bool timing
+        ) const;
+
+        //- The plate forces, contact count and tracked particles
+        void writeOutputs(Ostream& os, const settings& s) const;
 
 
 public:
