@@ -26,6 +26,52 @@ namespace lubricationModels
 using Foam::constant::mathematical::pi;
 
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The distinct cells around cell ci (itself included), sorted. A periodic
+// direction of fewer than 3 cells wraps the neighbourhood onto itself:
+// each cell is listed once
+void cellsAround
+(
+    const int ci[3],
+    const int nc[3],
+    const Foam::FixedList<bool, 3>& periodic,
+    std::vector<Foam::label>& around
+)
+{
+    around.clear();
+    for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+    for (int dxc = -1; dxc <= 1; ++dxc)
+    {
+        int c[3] = {ci[0] + dxc, ci[1] + dy, ci[2] + dz};
+        bool skip = false;
+        for (Foam::direction d = 0; d < 3; ++d)
+        {
+            if (c[d] < 0 || c[d] >= nc[d])
+            {
+                if (!periodic[d]) { skip = true; }
+                c[d] = (c[d] + nc[d]) % nc[d];
+            }
+        }
+        if (!skip)
+        {
+            around.push_back(c[0] + nc[0]*(c[1] + nc[1]*c[2]));
+        }
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+
 Foam::coupling::lubricationModels::NguyenLadd::NguyenLadd
 (
     const dictionary& coeffs,
@@ -58,6 +104,8 @@ Foam::coupling::lubricationModels::NguyenLadd::NguyenLadd
     }
 }
 
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::vector Foam::coupling::lubricationModels::NguyenLadd::pairForce
 (
@@ -115,7 +163,7 @@ Foam::vector Foam::coupling::lubricationModels::NguyenLadd::wallForce
 }
 
 
-void Foam::coupling::lubricationModels::NguyenLadd::addForces
+void Foam::coupling::lubricationModels::NguyenLadd::addPairForces
 (
     const vectorField& x,
     const scalarField& R,
@@ -123,17 +171,11 @@ void Foam::coupling::lubricationModels::NguyenLadd::addForces
     const vectorField& omega,
     const vector& L,
     const FixedList<bool, 3>& periodic,
-    const List<wall>& walls,
     vectorField& F,
-    vectorField& T,
-    List<vector>& wallF
+    vectorField& T
 ) const
 {
     const label n = x.size();
-    if (n == 0)
-    {
-        return;
-    }
     const scalar hc = max(hcNormal_, hcTangential_);
     const scalar Rmax = max(R);
 
@@ -162,36 +204,13 @@ void Foam::coupling::lubricationModels::NguyenLadd::addForces
         head[k] = i;
     }
 
-    // Pairs i < j, each once; minimum image in periodic directions. A
-    // direction of fewer than 3 cells wraps the neighbourhood onto itself:
-    // visit each distinct neighbour cell once
+    // Pairs i < j, each once; minimum image in periodic directions
     std::vector<label> around;
     for (label i = 0; i < n; ++i)
     {
         int ci[3];
         cellOf(x[i], ci);
-        around.clear();
-        for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-        for (int dxc = -1; dxc <= 1; ++dxc)
-        {
-            int c[3] = {ci[0] + dxc, ci[1] + dy, ci[2] + dz};
-            bool skip = false;
-            for (direction d = 0; d < 3; ++d)
-            {
-                if (c[d] < 0 || c[d] >= nc[d])
-                {
-                    if (!periodic[d]) { skip = true; }
-                    c[d] = (c[d] + nc[d]) % nc[d];
-                }
-            }
-            if (!skip)
-            {
-                around.push_back(c[0] + nc[0]*(c[1] + nc[1]*c[2]));
-            }
-        }
-        std::sort(around.begin(), around.end());
-        around.erase(std::unique(around.begin(), around.end()), around.end());
+        cellsAround(ci, nc, periodic, around);
 
         for (const label k : around)
         {
@@ -229,8 +248,25 @@ void Foam::coupling::lubricationModels::NguyenLadd::addForces
             }
         }
     }
+}
 
-    // Sphere-wall gaps
+
+void Foam::coupling::lubricationModels::NguyenLadd::addWallForces
+(
+    const vectorField& x,
+    const scalarField& R,
+    const vectorField& v,
+    const vectorField& omega,
+    const vector& L,
+    const List<wall>& walls,
+    vectorField& F,
+    vectorField& T,
+    List<vector>& wallF
+) const
+{
+    const label n = x.size();
+    const scalar hc = max(hcNormal_, hcTangential_);
+
     forAll(walls, wi)
     {
         const label axis = walls[wi].face/2;
@@ -253,6 +289,29 @@ void Foam::coupling::lubricationModels::NguyenLadd::addForces
             wallF[wi] -= Fi;
         }
     }
+}
+
+
+void Foam::coupling::lubricationModels::NguyenLadd::addForces
+(
+    const vectorField& x,
+    const scalarField& R,
+    const vectorField& v,
+    const vectorField& omega,
+    const vector& L,
+    const FixedList<bool, 3>& periodic,
+    const List<wall>& walls,
+    vectorField& F,
+    vectorField& T,
+    List<vector>& wallF
+) const
+{
+    if (x.empty())
+    {
+        return;
+    }
+    addPairForces(x, R, v, omega, L, periodic, F, T);
+    addWallForces(x, R, v, omega, L, walls, F, T, wallF);
 }
 
 

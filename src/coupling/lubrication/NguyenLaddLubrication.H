@@ -19,7 +19,8 @@ Description
     U12 is the velocity of sphere 1 relative to sphere 2 at the gap (with
     their rotation), n the unit vector from 1 to 2; tangential forces act
     at the gap and give torques. Pairs are found with linked cells and
-    periodic images.
+    periodic images; addForces adds the pair part (addPairForces), then
+    the wall part (addWallForces).
 
 Usage
     \verbatim
@@ -57,6 +58,38 @@ class NguyenLadd
     const scalar hcNormal_;
     const scalar hcTangential_;
     const scalar hMin_;
+
+
+    // Private Member Functions
+
+        //- Sphere-sphere forces and torques of the pairs below the
+        //  cut-offs (found by linked cells)
+        void addPairForces
+        (
+            const vectorField& x,
+            const scalarField& R,
+            const vectorField& v,
+            const vectorField& omega,
+            const vector& L,
+            const FixedList<bool, 3>& periodic,
+            vectorField& F,
+            vectorField& T
+        ) const;
+
+        //- Sphere-wall forces and torques, and their reaction on the walls
+        void addWallForces
+        (
+            const vectorField& x,
+            const scalarField& R,
+            const vectorField& v,
+            const vectorField& omega,
+            const vector& L,
+            const List<wall>& walls,
+            vectorField& F,
+            vectorField& T,
+            List<vector>& wallForce
+        ) const;
+
 
 public:
 
