@@ -180,8 +180,214 @@ scalar liggghtsRate(const fileName& dir, const label ranks, const bool yield)
     return rate;
 }
 
+
+//- The options of the run
+struct options
+{
+    labelList counts;
+    labelList threads;
+    label repeats;
+    label warmup;
+    scalar skin;
+    bool liggghts;
+    bool yield;
+    bool host;
+    int maxThreads;
+    fileName tmp;
+};
+
+
+//- The random packing of the benchmark (seed 1) in the solver's cloud,
+//  with the linear shear profile
+dem::randomPacking::result shearPacking(dem::demSolver& solver)
+{
+    dem::randomPacking::settings ps;
+    ps.Dmax = Dmax;
+    ps.phi = phi;
+    ps.seed = 1;
+    const auto pr =
+        dem::randomPacking(solver.domain(), ps).generate(solver.cloud());
+    for (label i = 0; i < solver.cloud().size(); ++i)
+    {
+        solver.cloud().v[i] = vector(gammaDot*solver.cloud().x[i].z(), 0, 0);
+    }
+    return pr;
+}
+
+
+//- Time nt threads, opt.repeats times from the warmed-up state (ps0,
+//  cs0), against LIGGGHTS in ligDir; print the medians
+void timeThreads
+(
+    dem::demSolver& solver,
+    const label nt,
+    const label steps,
+    const options& opt,
+    const std::string& ps0,
+    const std::string& cs0,
+    const fileName& ligDir
+)
+{
+    const label n = solver.cloud().size();
+    List<scalar> ours, peer;
+    for (label r = 0; r < opt.repeats; ++r)
+    {
+        omp_set_num_threads(nt);
+        {
+            IStringStream pis(ps0, IOstream::BINARY);
+            IStringStream cis(cs0, IOstream::BINARY);
+            solver.readParticles(pis);
+            solver.readContacts(cis);
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        for (label k = 0; k < steps; ++k)
+        {
+            solver.step(solver.deltaT());
+        }
+        const scalar sec = std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0
+        ).count();
+        ours.append(scalar(steps)*n/sec);
+
+        if (opt.liggghts)
+        {
+            peer.append(liggghtsRate(ligDir, nt, opt.yield));
+        }
+    }
+
+    const scalar a = median(ours);
+    const scalar b = opt.liggghts ? median(peer) : 0;
+    Info<< "particles " << n << " threads " << nt
+        << " lbmDemFoam " << a << " LIGGGHTS " << b
+        << " ratio " << (b > 0 ? a/b : 0)
+        << "    (load " << loadAverage() << "; lbmDemFoam " << ours
+        << ", LIGGGHTS " << peer << ")" << endl;
+}
+
+
+//- The whole application on a case of the same unwarmed packing, as it
+//  starts from it (the host's per-step bookkeeping)
+void timeHost
+(
+    const options& opt,
+    const dictionary& dict,
+    const boxDomain& box,
+    const scalar L,
+    const label n,
+    const label steps,
+    const scalar deltaT
+)
+{
+    const fileName c(opt.tmp/("case" + Foam::name(n)));
+    mkDir(c/"system");
+    mkDir(c/"constant");
+    {
+        OFstream os(c/"constant/particlesProperties");
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object particlesProperties; }" << nl
+            << particleText(opt.skin).c_str() << nl << "writeVTK no;" << nl;
+    }
+    {
+        OFstream os(c/"constant"/boxDomain::dictName);
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object " << boxDomain::dictName << "; }" << nl
+            << boxText(L).c_str() << nl;
+    }
+    {
+        OFstream os(c/"system/controlDict");
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object controlDict; }" << nl
+            << "application lbmDemFoam; startFrom startTime;"
+            << " startTime 0; stopAt endTime; endTime "
+            << (opt.warmup + steps + 0.5)*deltaT << ";"
+            << " deltaT 1; writeControl timeStep; writeInterval "
+            << 10*(opt.warmup + steps) << "; reportInterval " << opt.warmup
+            << "; modules { particles { libs (DEM); } }" << nl;
+    }
+    dem::demSolver fresh(dict, box);
+    shearPacking(fresh);
+    dem::particleFile::write(c/"0/particles/initial", fresh.cloud());
+    const std::string cmd =
+        "OMP_NUM_THREADS=1 lbmDemFoam -case '" + c
+      + "' > '" + c + "/log' 2>&1";
+    if (std::system(cmd.c_str()) == 0)
+    {
+        Info<< "host: see the progress lines of " << c/"log"
+            << " (elapsed time after the warm-up)" << endl;
+    }
+}
+
+
+//- The benchmark of about N particles: packing, LIGGGHTS input, warm-up,
+//  the timed runs of each thread count (and the host once)
+void benchmark(const argList& args, const options& opt, const label N)
+{
+    // A cube holding about N spheres
+    const scalar L = std::cbrt
+    (
+        N*dem::randomPacking::meanVolume(Dmax, 0.8)/phi
+    );
+    const dictionary dict(dictFrom(particleText(opt.skin)));
+    const boxDomain box(dictFrom(boxText(L)));
+    dem::demSolver solver(dict, box);
+
+    const auto pr = shearPacking(solver);
+    solver.initialise();
+    const label n = solver.cloud().size();
+    const label steps = args.getOrDefault<label>
+    (
+        "steps", max(label(500), label(2e7/n))
+    );
+
+    Info<< "particles " << n << " (box " << L/Dmax << " Dmax, phi "
+        << pr.phi << ", packing " << pr.seconds << " s), dt "
+        << solver.deltaT() << " s, timed " << steps << " steps" << endl;
+
+    // LIGGGHTS input from the unwarmed packing, warm-up in the script
+    const fileName ligDir(opt.tmp/("N" + Foam::name(n)));
+    if (opt.liggghts)
+    {
+        dem::liggghtsInput::settings ls;
+        ls.nSteps = steps;
+        ls.warmupSteps = opt.warmup;
+        ls.timing = true;
+        ls.thermoInterval = steps;
+        dem::liggghtsInput(solver).write(ligDir, ls);
+    }
+
+    // The warmed-up state, restored before every timed run (warmed
+    // up on one thread: spinning threads crawl on a loaded machine)
+    omp_set_num_threads(1);
+    for (label k = 0; k < opt.warmup; ++k)
+    {
+        solver.step(solver.deltaT());
+    }
+    Info<< "    after the warm-up: " << scalar(solver.neighbours().nPairs())/n
+        << " listed pairs and " << scalar(solver.nPairContacts())/n
+        << " contacts per particle, " << solver.neighbours().nBuilds()
+        << " list builds" << endl;
+    OStringStream ps0(IOstream::BINARY), cs0(IOstream::BINARY);
+    solver.writeParticles(ps0);
+    solver.writeContacts(cs0);
+
+    for (const label nt : opt.threads)
+    {
+        timeThreads(solver, nt, steps, opt, ps0.str(), cs0.str(), ligDir);
+        omp_set_num_threads(opt.maxThreads);
+    }
+
+    if (opt.host && N == opt.counts.first())
+    {
+        timeHost(opt, dict, box, L, n, steps, solver.deltaT());
+    }
+    Info<< endl;
+}
+
 } // End anonymous namespace
 
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
 {
@@ -208,183 +414,38 @@ int main(int argc, char *argv[])
 
     argList args(argc, argv, false, false, false);
 
-    const labelList counts
-    (
-        args.getOrDefault<labelList>("particles", labelList({2000, 20000}))
-    );
-    const labelList threads
-    (
-        args.getOrDefault<labelList>("threads", labelList({1, 2}))
-    );
-    const label repeats = args.getOrDefault<label>("repeats", 3);
-    const label warmup = args.getOrDefault<label>("warmup", 2000);
-    const scalar skin = args.getOrDefault<scalar>("skin", 0.1);
-    const bool liggghts =
+    options opt;
+    opt.counts =
+        args.getOrDefault<labelList>("particles", labelList({2000, 20000}));
+    opt.threads = args.getOrDefault<labelList>("threads", labelList({1, 2}));
+    opt.repeats = args.getOrDefault<label>("repeats", 3);
+    opt.warmup = args.getOrDefault<label>("warmup", 2000);
+    opt.skin = args.getOrDefault<scalar>("skin", 0.1);
+    opt.liggghts =
         !args.found("noLiggghts") && std::system("command -v liggghts > /dev/null") == 0;
+    opt.yield = args.found("yield");
+    opt.host = args.found("host");
+    opt.maxThreads = omp_get_max_threads();
 
-    const int maxThreads = omp_get_max_threads();
     char tmpl[] = "/tmp/demBenchmarkXXXXXX";
-    const fileName tmp(mkdtemp(tmpl));
+    opt.tmp = mkdtemp(tmpl);
 
     Info<< "demBenchmark: dense dry shear, phi " << phi << ", gammadot "
-        << gammaDot << " 1/s, skin " << skin << " Dmax, " << repeats
-        << " repeats (median), warm-up " << warmup << " steps; "
-        << maxThreads << " hardware threads; OMP_WAIT_POLICY="
+        << gammaDot << " 1/s, skin " << opt.skin << " Dmax, " << opt.repeats
+        << " repeats (median), warm-up " << opt.warmup << " steps; "
+        << opt.maxThreads << " hardware threads; OMP_WAIT_POLICY="
         << (getEnv("OMP_WAIT_POLICY").size() ? getEnv("OMP_WAIT_POLICY") : "default")
-        << (args.found("yield") ? ", MPI ranks yield" : "")
-        << "; work in " << tmp << nl;
-    if (!liggghts)
+        << (opt.yield ? ", MPI ranks yield" : "")
+        << "; work in " << opt.tmp << nl;
+    if (!opt.liggghts)
     {
         Info<< "LIGGGHTS: not run" << nl;
     }
     Info<< endl;
 
-    for (const label N : counts)
+    for (const label N : opt.counts)
     {
-        // A cube holding about N spheres
-        const scalar L = std::cbrt
-        (
-            N*dem::randomPacking::meanVolume(Dmax, 0.8)/phi
-        );
-        const dictionary dict(dictFrom(particleText(skin)));
-        const boxDomain box(dictFrom(boxText(L)));
-        dem::demSolver solver(dict, box);
-
-        dem::randomPacking::settings ps;
-        ps.Dmax = Dmax;
-        ps.phi = phi;
-        ps.seed = 1;
-        const auto pr = dem::randomPacking(solver.domain(), ps).generate(solver.cloud());
-        for (label i = 0; i < solver.cloud().size(); ++i)
-        {
-            solver.cloud().v[i] =
-                vector(gammaDot*solver.cloud().x[i].z(), 0, 0);
-        }
-        solver.initialise();
-        const label n = solver.cloud().size();
-        const label steps = args.getOrDefault<label>
-        (
-            "steps", max(label(500), label(2e7/n))
-        );
-
-        Info<< "particles " << n << " (box " << L/Dmax << " Dmax, phi "
-            << pr.phi << ", packing " << pr.seconds << " s), dt "
-            << solver.deltaT() << " s, timed " << steps << " steps" << endl;
-
-        // LIGGGHTS input from the unwarmed packing, warm-up in the script
-        const fileName ligDir(tmp/("N" + Foam::name(n)));
-        if (liggghts)
-        {
-            dem::liggghtsInput::settings ls;
-            ls.nSteps = steps;
-            ls.warmupSteps = warmup;
-            ls.timing = true;
-            ls.thermoInterval = steps;
-            dem::liggghtsInput(solver).write(ligDir, ls);
-        }
-
-        // The warmed-up state, restored before every timed run (warmed
-        // up on one thread: spinning threads crawl on a loaded machine)
-        omp_set_num_threads(1);
-        for (label k = 0; k < warmup; ++k)
-        {
-            solver.step(solver.deltaT());
-        }
-        Info<< "    after the warm-up: " << scalar(solver.neighbours().nPairs())/n
-            << " listed pairs and " << scalar(solver.nPairContacts())/n
-            << " contacts per particle, " << solver.neighbours().nBuilds()
-            << " list builds" << endl;
-        OStringStream ps0(IOstream::BINARY), cs0(IOstream::BINARY);
-        solver.writeParticles(ps0);
-        solver.writeContacts(cs0);
-
-        for (const label nt : threads)
-        {
-            List<scalar> ours, peer;
-            for (label r = 0; r < repeats; ++r)
-            {
-                omp_set_num_threads(nt);
-                {
-                    IStringStream pis(ps0.str(), IOstream::BINARY);
-                    IStringStream cis(cs0.str(), IOstream::BINARY);
-                    solver.readParticles(pis);
-                    solver.readContacts(cis);
-                }
-                const auto t0 = std::chrono::steady_clock::now();
-                for (label k = 0; k < steps; ++k)
-                {
-                    solver.step(solver.deltaT());
-                }
-                const scalar sec = std::chrono::duration<double>
-                (
-                    std::chrono::steady_clock::now() - t0
-                ).count();
-                ours.append(scalar(steps)*n/sec);
-
-                if (liggghts)
-                {
-                    peer.append(liggghtsRate(ligDir, nt, args.found("yield")));
-                }
-            }
-            omp_set_num_threads(maxThreads);
-
-            const scalar a = median(ours);
-            const scalar b = liggghts ? median(peer) : 0;
-            Info<< "particles " << n << " threads " << nt
-                << " lbmDemFoam " << a << " LIGGGHTS " << b
-                << " ratio " << (b > 0 ? a/b : 0)
-                << "    (load " << loadAverage() << "; lbmDemFoam " << ours
-                << ", LIGGGHTS " << peer << ")" << endl;
-        }
-
-        if (args.found("host") && N == counts.first())
-        {
-            // The whole application: a case with the same packing
-            const fileName c(tmp/("case" + Foam::name(n)));
-            mkDir(c/"system");
-            mkDir(c/"constant");
-            {
-                OFstream os(c/"constant/particlesProperties");
-                os  << "FoamFile { version 2.0; format ascii; class dictionary;"
-                    << " object particlesProperties; }" << nl
-                    << particleText(skin).c_str() << nl << "writeVTK no;" << nl;
-            }
-            {
-                OFstream os(c/"constant"/boxDomain::dictName);
-                os  << "FoamFile { version 2.0; format ascii; class dictionary;"
-                    << " object " << boxDomain::dictName << "; }" << nl
-                    << boxText(L).c_str() << nl;
-            }
-            {
-                OFstream os(c/"system/controlDict");
-                os  << "FoamFile { version 2.0; format ascii; class dictionary;"
-                    << " object controlDict; }" << nl
-                    << "application lbmDemFoam; startFrom startTime;"
-                    << " startTime 0; stopAt endTime; endTime "
-                    << (warmup + steps + 0.5)*solver.deltaT() << ";"
-                    << " deltaT 1; writeControl timeStep; writeInterval "
-                    << 10*(warmup + steps) << "; reportInterval " << warmup
-                    << "; modules { particles { libs (DEM); } }" << nl;
-            }
-            // The unwarmed packing, as the application starts from it
-            dem::demSolver fresh(dict, box);
-            dem::randomPacking(fresh.domain(), ps).generate(fresh.cloud());
-            for (label i = 0; i < fresh.cloud().size(); ++i)
-            {
-                fresh.cloud().v[i] =
-                    vector(gammaDot*fresh.cloud().x[i].z(), 0, 0);
-            }
-            dem::particleFile::write(c/"0/particles/initial", fresh.cloud());
-            const std::string cmd =
-                "OMP_NUM_THREADS=1 lbmDemFoam -case '" + c
-              + "' > '" + c + "/log' 2>&1";
-            if (std::system(cmd.c_str()) == 0)
-            {
-                Info<< "host: see the progress lines of " << c/"log"
-                    << " (elapsed time after the warm-up)" << endl;
-            }
-        }
-        Info<< endl;
+        benchmark(args, opt, N);
     }
 
     Info<< "End" << nl << endl;
