@@ -67,16 +67,7 @@ int main(int argc, char *argv[])
     {
         ++runTime;
         modules.evolve();
-
-        if (solverModuleList::interrupted())
-        {
-            runTime.writeAndEnd();
-        }
-        else
-        {
-            runTime.write();
-        }
-
+        modules.write();
         modules.report();
     }
 

@@ -16,7 +16,8 @@ Description
     times, and writes them to constant/shearCellValues, which the case's
     dictionaries include:
     \verbatim
-    point { #include "<constant>/shearCellValues" }
+    point { #include "shearCellValues" }     // in constant/; from system/:
+                                            // "../constant/shearCellValues"
     dx      $:point.dx;
     \endverbatim
     Prints the dimensionless groups, the lattice, the DEM sub-steps and the

@@ -33,6 +33,31 @@ Foam::demParticles::demParticles
     nSub_(1),
     dtSub_(0),
     wallForceMean_(solver_.domain().walls().size(), Zero),
+    watchMaxOverlap_
+    (
+        inputChecks::getScalarOrDefault
+        (
+            dict_.subOrEmptyDict("watchdog"), "maxOverlap", 0.2, 0, 1, true,
+            "Overlap/D that stops the run (contact laws meaningless beyond)"
+        )
+    ),
+    watchMaxSpeed_
+    (
+        inputChecks::getScalarOrDefault
+        (
+            dict_.subOrEmptyDict("watchdog"), "maxSpeed", 0, 0, GREAT, false,
+            "Speed (m/s) that stops the run; 0: 100 times the fastest wall"
+            " or initial particle"
+        )
+    ),
+    snapshotInterval_
+    (
+        inputChecks::getLabelOrDefault
+        (
+            dict_.subOrEmptyDict("watchdog"), "snapshotInterval", 1000, 0,
+            labelMax
+        )
+    ),
     overlapWarning_
     (
         inputChecks::getScalarOrDefault
@@ -71,7 +96,18 @@ Foam::demParticles::demParticles
         Info<< "    initial state: " << path << nl;
     }
 
+    if (watchMaxSpeed_ <= 0)
+    {
+        watchMaxSpeed_ = 100*max(solver_.domain().maxWallSpeed(), solver_.maxSpeed());
+    }
+
     solver_.print(Info);
+    Info<< "    watchdog: stops beyond overlap/D " << watchMaxOverlap_;
+    if (watchMaxSpeed_ > 0)
+    {
+        Info<< " or a speed of " << watchMaxSpeed_ << " m/s";
+    }
+    Info<< ", or on a non-finite position" << nl;
     dtSub_ = solver_.deltaT();
     maxOverlapRun_ = solver_.maxOverlap();
     wallForceMean_ = solver_.wallForce();
@@ -144,6 +180,10 @@ void Foam::demParticles::evolve()
     for (label s = 0; s < nSub_; ++s)
     {
         solver_.step(dtSub_);
+        if (solver_.nonFinite())
+        {
+            stopAtLastGoodState("Watchdog: " + checkState());
+        }
         forAll(wallForceMean_, wi)
         {
             wallForceMean_[wi] += solver_.wallForce()[wi];
@@ -153,6 +193,15 @@ void Foam::demParticles::evolve()
     forAll(wallForceMean_, wi)
     {
         wallForceMean_[wi] /= nSub_;
+    }
+
+    if
+    (
+        stepMaxOverlap > watchMaxOverlap_
+     || (watchMaxSpeed_ > 0 && !(solver_.maxSpeed() <= watchMaxSpeed_))
+    )
+    {
+        stopAtLastGoodState("Watchdog: " + checkState(stepMaxOverlap));
     }
 
     maxOverlapInterval_ = max(maxOverlapInterval_, stepMaxOverlap);
@@ -181,6 +230,43 @@ void Foam::demParticles::evolve()
     reportSteps_ += nSub_;
     totalSeconds_ += sec;
     totalSteps_ += nSub_;
+}
+
+
+Foam::string Foam::demParticles::checkState(const scalar overlap) const
+{
+    const scalar v = solver_.maxSpeed();
+    OStringStream os;
+    if (solver_.nonFinite() || !std::isfinite(v))
+    {
+        os  << "a particle position or velocity is not finite";
+    }
+    else if (overlap > watchMaxOverlap_)
+    {
+        os  << "particles overlap by " << overlap << " of the smaller"
+            << " diameter, above watchdog/maxOverlap " << watchMaxOverlap_;
+    }
+    else if (watchMaxSpeed_ > 0 && v > watchMaxSpeed_)
+    {
+        os  << "a particle moves at " << v << " m/s, above watchdog/maxSpeed "
+            << watchMaxSpeed_ << " m/s";
+    }
+    else
+    {
+        return string();
+    }
+    os  << " (particles, at DEM step " << solver_.nSteps() << ", t = "
+        << runTime_.value() << " s)." << nl
+        << "    Stiffer contacts (kn), a smaller DEM step (stepsPerContact)"
+        << " or, coupled, a smaller lattice step (tau) keep particles from"
+        << " running away";
+    return os.str();
+}
+
+
+Foam::string Foam::demParticles::checkState() const
+{
+    return checkState(solver_.maxOverlap());
 }
 
 

@@ -71,6 +71,14 @@ Usage
         wallContact     { top { mu 0.3; } }     // optional, per wall
     }
 
+    watchdog
+    {
+        maxOverlap      0.2;        // overlap/D that stops the run
+        maxSpeed        0;          // m/s; 0: 100 x the fastest wall or
+                                    // initial particle
+        snapshotInterval 1000;      // host steps; 0 keeps no snapshot
+    }
+
     stepsPerContact 50;             // dt = t_c/50 (or deltaT 2e-8;)
     skin            0.1;            // neighbour skin / Dmax
     sortInterval    10;             // list builds between particle sorts
@@ -88,6 +96,7 @@ Usage
         skin           | Verlet skin in units of Dmax       | no  | 0.1
         sortInterval   | list builds between sorts (0 never)| no  | 10
         overlapWarning | overlap/D reported                 | no  | 0.05
+        watchdog       | maxOverlap, maxSpeed, snapshotInterval | no |
         writeVTK       | VTK poly data at write times       | no  | yes
     \endtable
 
@@ -126,6 +135,12 @@ class demParticles
         //- Force of the particles on each wall, mean over the sub-steps
         //  of the last host step (N)
         List<vector> wallForceMean_;
+
+        //- The watchdog: largest overlap/D and speed (m/s) accepted, steps
+        //  between snapshots
+        scalar watchMaxOverlap_;
+        scalar watchMaxSpeed_;
+        label snapshotInterval_;
 
         //- Overlap/D reported, and what was seen
         scalar overlapWarning_;
@@ -186,6 +201,18 @@ public:
                 return solver_.externalTorque();
             }
 
+            //- Mass (kg) and moment of inertia (kg m^2) added to each
+            //  particle, in the cloud's order, in the sub-steps of the
+            //  next host steps (a coupling's fluid moved with them)
+            void setAddedInertia
+            (
+                const scalarField& mass,
+                const scalarField& inertia
+            )
+            {
+                solver_.setAddedInertia(mass, inertia);
+            }
+
             //- Sub-steps per host step and their size (s)
             label nSubCycles() const { return nSub_; }
 
@@ -215,6 +242,18 @@ public:
             virtual bool readState();
             virtual bool writeState() const;
             virtual void end();
+
+            virtual label snapshotInterval() const
+            {
+                return snapshotInterval_;
+            }
+            virtual string checkState() const;
+
+            //- The watchdog's message for the state with this largest
+            //  overlap/D (empty if it passes)
+            string checkState(const scalar overlap) const;
+            virtual void snapshot() { solver_.snapshot(); }
+            virtual void restoreSnapshot() { solver_.restoreSnapshot(); }
 };
 
 

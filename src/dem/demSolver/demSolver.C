@@ -61,8 +61,8 @@ struct halfKick
         w(c.omega.data()),
         f(c.f.cdata()),
         tq(c.torque.cdata()),
-        invM(c.invMass.cdata()),
-        invI(c.invInertia.cdata()),
+        invM(c.invMassKick.cdata()),
+        invI(c.invInertiaKick.cdata()),
         fExt(c.fExt.cdata()),
         tExt(c.torqueExt.cdata()),
         hdt(hdt),
@@ -227,11 +227,15 @@ Foam::scalar Foam::dem::demSolver::kickDrift
     const halfKick kickI(cloud_, 0.5*dt, external_);
 
     scalar dmax = 0;
+    bool finite = true;
     for (label i = i0; i < i1; ++i)
     {
         kickI(i);
 
         vector xi(x[i] + dt*kickI.v[i]);
+        finite = finite
+         && std::isfinite(xi.x()) && std::isfinite(xi.y())
+         && std::isfinite(xi.z());
         if (px)
         {
             if (xi.x() < 0) xi.x() += L.x();
@@ -255,18 +259,21 @@ Foam::scalar Foam::dem::demSolver::kickDrift
         image(ddx, ddy, ddz);
         dmax = std::max(dmax, ddx*ddx + ddy*ddy + ddz*ddz);
     }
-    return dmax;
+    // (a negative displacement marks a non-finite position: no list is
+    // built from it, see listExpired)
+    return finite ? dmax : -1;
 }
 
 
-bool Foam::dem::demSolver::listExpired(const std::vector<scalar>& d2) const
+bool Foam::dem::demSolver::listExpired(const std::vector<scalar>& d2)
 {
     scalar dm = 0;
     for (const scalar d : d2)
     {
+        nonFinite_ = nonFinite_ || d < 0;
         dm = std::max(dm, d);
     }
-    return dm > sqr(0.5*list_->skin());
+    return !nonFinite_ && dm > sqr(0.5*list_->skin());
 }
 
 
@@ -354,7 +361,9 @@ Foam::dem::demSolver::demSolver
     external_(true),
     nPairContacts_(0),
     nWallContacts_(0),
-    maxOverlap_(0)
+    maxOverlap_(0),
+    nonFinite_(false),
+    snapshot_()
 {
     forAll(domain_->walls(), wi)
     {
@@ -470,6 +479,11 @@ void Foam::dem::demSolver::step(const scalar dt)
                 }
             }
 
+            if (nonFinite_)
+            {
+                return;     // the watchdog stops the run (nonFinite())
+            }
+
             if (rebuild)
             {
                 // All threads build (work-sharing inside build)
@@ -506,6 +520,10 @@ void Foam::dem::demSolver::step(const scalar dt)
     {
         stepBody();
     }
+    if (nonFinite_)
+    {
+        return;
+    }
 
     model_->mergeStatistics(s);
     nPairContacts_ = s.nPairContacts;
@@ -516,6 +534,65 @@ void Foam::dem::demSolver::step(const scalar dt)
     {
         ++nSteps_;
     }
+}
+
+
+void Foam::dem::demSolver::setAddedInertia
+(
+    const scalarField& mass,
+    const scalarField& inertia
+)
+{
+    forAll(mass, i)
+    {
+        cloud_.invMassKick[i] = 1/(cloud_.mass[i] + mass[i]);
+        cloud_.invInertiaKick[i] = 1/(1/cloud_.invInertia[i] + inertia[i]);
+    }
+}
+
+
+void Foam::dem::demSolver::snapshot()
+{
+    snapshot_.reset
+    (
+        new state
+        {
+            cloud_, *list_, nSteps_, wallDisplacement_, wallForce_,
+            external_, nPairContacts_, nWallContacts_, maxOverlap_
+        }
+    );
+}
+
+
+void Foam::dem::demSolver::restoreSnapshot()
+{
+    if (!snapshot_)
+    {
+        return;
+    }
+    const state& s = *snapshot_;
+    cloud_ = s.cloud;
+    *list_ = s.list;
+    nSteps_ = s.nSteps;
+    wallDisplacement_ = s.wallDisplacement;
+    wallForce_ = s.wallForce;
+    external_ = s.external;
+    nPairContacts_ = s.nPairContacts;
+    nWallContacts_ = s.nWallContacts;
+    maxOverlap_ = s.maxOverlap;
+    nonFinite_ = false;
+}
+
+
+Foam::scalar Foam::dem::demSolver::maxSpeed() const
+{
+    scalar v2 = 0;
+    for (const vector& v : cloud_.v)
+    {
+        const scalar m2 = magSqr(v);
+        v2 = (m2 > v2 || !std::isfinite(m2)) ? m2 : v2;
+    }
+    return std::sqrt(v2);
 }
 
 

@@ -105,6 +105,24 @@ class demSolver
         label nWallContacts_;
         scalar maxOverlap_;
 
+        //- A position became non-finite: the step stopped there
+        bool nonFinite_;
+
+        //- What a snapshot keeps (the watchdog's last good state)
+        struct state
+        {
+            particleCloud cloud;
+            neighbourList list;
+            label nSteps;
+            List<vector> wallDisplacement;
+            List<vector> wallForce;
+            bool external;
+            label nPairContacts;
+            label nWallContacts;
+            scalar maxOverlap;
+        };
+        autoPtr<state> snapshot_;
+
 
     // Private Member Functions
 
@@ -131,7 +149,7 @@ class demSolver
 
             //- Some particle moved more than skin/2 since the last build
             //  (d2: the largest displacements squared of the threads)
-            bool listExpired(const std::vector<scalar>& d2) const;
+            bool listExpired(const std::vector<scalar>& d2);
 
             //- Forces of i0 .. i1 - 1 set to gravity, torques to zero,
             //  before the contacts add theirs
@@ -168,6 +186,29 @@ public:
             }
 
             //- External force and torque per particle (the coupling hook)
+            //- A position became non-finite in the last step (which
+            //  stopped there: no neighbour search from it)
+            bool nonFinite() const { return nonFinite_; }
+
+            //- The fastest particle (m/s; not finite if a speed is not)
+            scalar maxSpeed() const;
+
+            //- Keep a copy of the state: particles, neighbour list and
+            //  contact history, walls and counters
+            void snapshot();
+
+            //- Go back to the copy (nothing if none was kept)
+            void restoreSnapshot();
+
+            //- Add mass (kg) and moment of inertia (kg m^2) to each
+            //  particle in the integration, until called again or the
+            //  masses are reset (a coupling's fluid moved with them)
+            void setAddedInertia
+            (
+                const scalarField& mass,
+                const scalarField& inertia
+            );
+
             vectorField& externalForce()
             {
                 external_ = true;

@@ -34,6 +34,8 @@ void Foam::dem::particleCloud::setSize(const label n)
     mass.setSize(n, 0);
     invMass.setSize(n, 0);
     invInertia.setSize(n, 0);
+    invMassKick.setSize(n, 0);
+    invInertiaKick.setSize(n, 0);
     x.setSize(n, Zero);
     v.setSize(n, Zero);
     omega.setSize(n, Zero);
@@ -53,6 +55,8 @@ void Foam::dem::particleCloud::setMasses(const scalar rho)
         invMass[i] = 1/mass[i];
         invInertia[i] = 1/(0.4*mass[i]*r*r);
     }
+    invMassKick = invMass;
+    invInertiaKick = invInertia;
 }
 
 
@@ -63,6 +67,8 @@ void Foam::dem::particleCloud::reorder(const labelUList& order)
     reorderList(mass, order);
     reorderList(invMass, order);
     reorderList(invInertia, order);
+    reorderList(invMassKick, order);
+    reorderList(invInertiaKick, order);
     reorderList(x, order);
     reorderList(v, order);
     reorderList(omega, order);

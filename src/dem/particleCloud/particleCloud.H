@@ -58,6 +58,13 @@ public:
         scalarField invMass;
         scalarField invInertia;
 
+        //- The inverses the integration uses: of the mass and moment of
+        //  inertia plus any added by a coupling for a host step (the fluid
+        //  it moves with the particle); equal to invMass and invInertia
+        //  otherwise
+        scalarField invMassKick;
+        scalarField invInertiaKick;
+
         //- Position (m), velocity (m/s), angular velocity (1/s)
         vectorField x;
         vectorField v;

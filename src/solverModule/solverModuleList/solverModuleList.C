@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solverModuleList.H"
+#include "OFstream.H"
 #include "argList.H"
 #include "timeSelector.H"
 #include "functionObjectList.H"
@@ -239,6 +240,9 @@ Foam::solverModuleList::solverModuleList(Time& runTime)
     const dictionary& controlDict = runTime.controlDict();
     const dictionary* modulesDict = controlDict.findDict("modules");
 
+    startFromCompleteTime();
+    startIndex_ = runTime_.timeIndex();
+
     if (!modulesDict || modulesDict->empty())
     {
         FatalIOErrorInFunction(controlDict)
@@ -376,6 +380,7 @@ void Foam::solverModuleList::stopAtLastGoodState(const string& message)
         }
         runTime_.setTime(snapshotTime_, snapshotIndex_);
         runTime_.writeNow();
+        markComplete();
         written = runTime_.timePath();
     }
 
@@ -397,6 +402,64 @@ void Foam::solverModuleList::stopAtLastGoodState(const string& message)
     }
     FatalError << exit(FatalError);
     std::abort();   // (exit throws or ends the process)
+}
+
+
+void Foam::solverModuleList::write()
+{
+    if (interrupted())
+    {
+        runTime_.writeAndEnd();
+    }
+    else
+    {
+        runTime_.write();
+    }
+    if (runTime_.writeTime())
+    {
+        markComplete();
+    }
+}
+
+
+void Foam::solverModuleList::markComplete() const
+{
+    OFstream os(runTime_.timePath()/"uniform"/"complete");
+    os  << "// every module has written this time (index "
+        << runTime_.timeIndex() << ")" << nl;
+}
+
+
+void Foam::solverModuleList::startFromCompleteTime()
+{
+    const scalar start =
+        runTime_.controlDict().getOrDefault<scalar>("startTime", 0);
+    auto complete = [&](const instant& t)
+    {
+        return
+            t.value() <= start*(1 + 1e-12) + VSMALL
+         || isFile(runTime_.path()/t.name()/"uniform"/"complete");
+    };
+
+    const instantList times(runTime_.times());
+    const instant now(runTime_.value(), runTime_.timeName());
+    if (complete(now))
+    {
+        return;
+    }
+    for (label i = times.size() - 1; i >= 0; --i)
+    {
+        if (times[i].value() < now.value() && complete(times[i]))
+        {
+            WarningInFunction
+                << "Time directory " << now.name() << " is incomplete (a"
+                << " run stopped while writing it, no uniform/complete):"
+                << " starting from " << times[i].name() << " instead"
+                << endl;
+            runTime_.setTime(times[i], 0);
+            return;
+        }
+    }
 }
 
 

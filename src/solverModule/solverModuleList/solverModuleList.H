@@ -17,6 +17,10 @@ Description
     others give an upper bound and sub-cycle. The host sets Time's deltaT
     to the result; the deltaT entry of controlDict is not used.
 
+    Every time directory written is marked complete (uniform/complete)
+    once all modules have written into it: a restart from the latest time
+    skips, with a message, a directory that a kill cut short.
+
     The watchdog: every snapshotInterval steps (the smallest any module asks
     for), once every module has passed its checkState(), all take their
     snapshots together. A module that finds its state broken calls
@@ -111,6 +115,14 @@ class solverModuleList
         //- Check every module and take their snapshots together
         void snapshot();
 
+        //- Mark the current time directory complete
+        void markComplete() const;
+
+        //- On a restart, go back from a time directory that a kill cut
+        //  short (not marked complete) to the last complete one, or to the
+        //  start time
+        void startFromCompleteTime();
+
 
 public:
 
@@ -134,6 +146,10 @@ public:
 
         //- Advance every module by one step (runTime already moved)
         void evolve();
+
+        //- Write at write times (and write and end once interrupted), each
+        //  time directory marked complete once every module has written
+        void write();
 
         //- Print a progress line every reportInterval steps and at the end
         void report() const;

@@ -1,0 +1,78 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# The sweep runner on a tiny sweep (2 x 2 points of a few hundred steps, a
+# refused point, a longer one): the results table has its columns and a row
+# per point, the refused point is reported with its reason while the others
+# finish, a sweep killed while a point runs resumes (the finished points
+# kept, the killed one rerun) and ends with every good point done.
+#------------------------------------------------------------------------------
+. "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
+
+copyCase lbmDem/shearCell base
+rm -rf base/0
+d=base/system/shearCellDict
+setEntry $d box "(4 4 4)"
+setEntry $d cellsPerDiameter 6
+setEntry $d endStrain 0.25
+setEntry $d averageFrom 0
+addEntry $d writeVTK no
+cat > base/system/sweepDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object sweepDict; }
+groups
+{
+    tiny    { phi (0.1 0.2); gammaDot (528 1056); }
+    bad     { phi 0.1; gammaDot 1e7; }          // Ma far above 0.1 at tau 0.8
+    slow    { phi 0.1; gammaDot 1056; endStrain 1.5; }
+}
+pointsAtATime   1;
+threadsPerPoint 1;
+directory       "../sweep";
+DICT
+
+# Killed (SIGKILL of the runner and its points) while the slow point runs
+setsid shearCellSweep -case base > log.first 2>&1 &
+runner=$!
+for i in $(seq 1 600)
+do
+    [ -f sweep/slow/phi0.1_gd1056/running ] && grep -q '^Step' sweep/slow/phi0.1_gd1056/log.lbmDemFoam 2>/dev/null && break
+    sleep 0.5
+done
+[ -f sweep/slow/phi0.1_gd1056/running ] || fail "the slow point never ran: $(tail -5 log.first)"
+points=$(cat sweep/runner.pgid)
+kill -KILL -- -"$runner" -"$points" 2>/dev/null
+wait "$runner" 2>/dev/null
+sleep 1
+done=$(ls sweep/tiny/*/result 2>/dev/null | wc -l)
+[ "$done" -eq 4 ] || fail "expected the 4 tiny points done before the slow one, found $done"
+[ -f sweep/slow/phi0.1_gd1056/result ] && fail "the killed point has a result"
+note "ok: killed while the slow point ran, $done points done"
+
+# Resumed: the done points are skipped, the killed one rerun to its end
+touch stamp
+shearCellSweep -case base > log.resume 2>&1
+status=$?
+[ "$status" -eq 1 ] || fail "the resumed sweep should end 1 (a refused point), ended $status: $(tail -5 log.resume)"
+for p in sweep/tiny/*/
+do
+    [ "$p/result" -nt stamp ] && fail "done point $p was rerun"
+done
+[ -f sweep/slow/phi0.1_gd1056/result ] || fail "the killed point did not finish on resume"
+note "ok: resumed, done points kept, the killed point finished"
+
+# The table: the header's columns, one row per point, the refused point
+# with its reason
+t=sweep/results.dat
+[ -f $t ] || fail "no results table"
+head -1 $t | grep -q "^# group point phi gammaDot Dmax mu muP eta_r eta_r_err tau tau_err P mu_e I_v C_max Z strain steady Re_p kappa Re_sim tauLB steps wallTime status$" \
+    || fail "the table's columns: $(head -1 $t)"
+ncol=$(head -1 $t | wc -w); ncol=$((ncol - 1))
+awk -v n=$ncol '!/^#/ && NF != n { bad = 1 } END { exit bad }' $t || fail "rows without $ncol columns"
+[ "$(grep -vc '^#' $t)" -eq 6 ] || fail "expected 6 rows, found $(grep -vc '^#' $t)"
+[ "$(grep -c ' ok$' $t)" -eq 5 ] || fail "expected 5 ok rows"
+grep -E '^bad .* refused:.*MaMax' $t > /dev/null || fail "the refused point's reason: $(grep '^bad' $t)"
+awk '!/^#/ && $NF == "ok" && !($8 > 1 && $8 < 3) { bad = 1 } END { exit bad }' $t \
+    || fail "an ok row without a plausible eta_r: $(grep ' ok$' $t | head -2)"
+note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad' $t | awk '{ print $NF }' | cut -c1-60))"
+
+echo "PASS"
+#------------------------------------------------------------------------------
