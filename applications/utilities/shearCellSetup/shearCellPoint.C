@@ -51,6 +51,12 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     );
     restitution = inputChecks::getScalar(cd, "restitution", 0, 1, true);
     muP = inputChecks::getScalarOrDefault(cd, "mu", 0.5, 0, GREAT, false, "Friction coefficient mu_p");
+    wallKnFactor = inputChecks::getScalarOrDefault
+    (
+        cd, "wallKnFactor", 1, 0, GREAT, true,
+        "Stiffness of the plates' contacts over kn (rigid plates: a sphere"
+        " pressed on them penetrates the first fluid cells less)"
+    );
 
     gammaDot = inputChecks::getPositive(dict, "gammaDot", "Shear rate (1/s)");
     box = inputChecks::get<vector>(dict, "box", "Box lengths (Lx Ly Lz) in Dmax");
@@ -168,12 +174,13 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
 
 void Foam::shearCellPoint::demSteps()
 {
-    // The stiffest contact: a pair of the smallest spheres
+    // The stiffest contact: a pair of the smallest spheres, or one of them
+    // on a plate
     const scalar m = rho*pi/6*pow3(alpha*Dmax);
-    const scalar mEff = 0.5*m;
     const scalar l = std::log(restitution);
     const scalar zeta = -l/std::sqrt(sqr(pi) + l*l);
-    contactTime = pi/std::sqrt(knSim/mEff*(1 - zeta*zeta));
+    const scalar omega2 = max(2*knSim/m, wallKnFactor*knSim/m);
+    contactTime = pi/std::sqrt(omega2*(1 - zeta*zeta));
     subSteps = max(label(1), label(std::ceil(dt/(contactTime/50)*(1 - 1e-12))));
     demStep = dt/subSteps;
 }
@@ -230,6 +237,7 @@ void Foam::shearCellPoint::writeValues(Ostream& os) const
     os.writeEntry("stressScale", 1/s);
     os.writeEntry("mu", muSim);
     os.writeEntry("kn", knSim);
+    os.writeEntry("knWall", wallKnFactor*knSim);
     os.writeEntry("dx", dx);
     os.writeEntry("tau", tau);
     os.writeEntry("L", Lm);

@@ -55,6 +55,7 @@ public:
         scalar Dmax, alpha, rho, mu, phi;
         label seed;
         scalar knRef, Dref, knExponent, restitution, muP;
+        scalar wallKnFactor;        //!< plates' stiffness over kn
         scalar gammaDot;
         vector box;                 //!< box lengths in Dmax
         scalar cellsPerDiameter;

@@ -42,6 +42,7 @@ Usage
         knExponent  1;          // kn ~ (Dmax/Dref)^knExponent
         restitution 0.7;
         mu          0.5;        // mu_p
+        wallKnFactor 1;         // the plates' stiffness over kn
     }
     gammaDot        1056;       // 1/s
     box             (8 8 8);    // in Dmax; plates on z, periodic x, y

@@ -145,13 +145,14 @@ Foam::lbmDemCoupling::lbmDemCoupling
         inputChecks::fatal(fluid_.dict(), u.stepKey(), os.str());
     }
 
-    // Overlapping particles at start
+    // Overlapping particles of the initial packing (a state a run wrote
+    // carries the overlaps of its contacts, and its contact history)
     const scalar maxOverlapAllowed = inputChecks::getScalarOrDefault
     (
         dict_, "maxOverlap", 1e-3, 0, 1
     );
     const scalar overlap = maxOverlap();
-    if (overlap > maxOverlapAllowed)
+    if (!particles_.restarted() && overlap > maxOverlapAllowed)
     {
         OStringStream os;
         os  << "Particles overlap at the start by up to " << overlap
@@ -188,6 +189,21 @@ Foam::lbmDemCoupling::lbmDemCoupling
         (
             dict_, "particleMotion", {"free", "fixed"}, "free"
         ) == "fixed";
+
+    // Lubrication with the contacts at every DEM sub-step (for fixed
+    // particles, which take no sub-steps, with the resolved forces)
+    if (lubrication_ && !fixedParticles_)
+    {
+        lubricationForces_.reset
+        (
+            new coupling::lubricationForces
+            (
+                *lubrication_, particles_.domain().L(),
+                particles_.domain().periodic(), lubricationWalls()
+            )
+        );
+        particles_.setExtraForces(lubricationForces_.get());
+    }
 
     implicitSlaved_ =
         inputChecks::getChoice
@@ -293,20 +309,19 @@ void Foam::lbmDemCoupling::evolve()
     force_ *= u.forceUnit();
     torque_ *= u.forceUnit()*dx;
 
-    if (lubrication_)
+    if (lubrication_ && fixedParticles_)
     {
-        List<coupling::lubricationModel::wall> walls(fluid_.domain().walls().size());
-        forAll(walls, wi)
-        {
-            walls[wi] = {fluid_.domain().walls()[wi].face, fluid_.domain().walls()[wi].U};
-        }
         lubricationWallForce_ = Zero;
         lubrication_->addForces
         (
             c.x, c.radius, c.v, c.omega,
-            particles_.domain().L(), particles_.domain().periodic(), walls,
-            force_, torque_, lubricationWallForce_
+            particles_.domain().L(), particles_.domain().periodic(),
+            lubricationWalls(), force_, torque_, lubricationWallForce_
         );
+    }
+    if (lubricationForces_)
+    {
+        lubricationForces_->reset();
     }
 
     particles_.externalForce() = force_;
@@ -337,6 +352,10 @@ void Foam::lbmDemCoupling::evolve()
     {
         slaved_.afterParticles(c.id, c.v, c.omega);
     }
+    if (lubricationForces_)
+    {
+        lubricationWallForce_ = lubricationForces_->meanWallForce();
+    }
     double t4 = now();
 
     // The imprint and force parts done inside the fluid step's sweep
@@ -348,6 +367,19 @@ void Foam::lbmDemCoupling::evolve()
     seconds_[2] += t3 - t2 + sweepForces;
     seconds_[3] += t4 - t3;
     ++reportSteps_;
+}
+
+
+Foam::List<Foam::coupling::lubricationModel::wall>
+Foam::lbmDemCoupling::lubricationWalls() const
+{
+    const List<boxDomain::wall>& w = fluid_.domain().walls();
+    List<coupling::lubricationModel::wall> walls(w.size());
+    forAll(walls, wi)
+    {
+        walls[wi] = {w[wi].face, w[wi].U};
+    }
+    return walls;
 }
 
 
@@ -364,14 +396,13 @@ bool Foam::lbmDemCoupling::readState()
 
 bool Foam::lbmDemCoupling::writeState() const
 {
-    if (implicitSlaved_)
-    {
-        writeStateFile
-        (
-            "state", "couplingState",
-            [&](Ostream& os) { slaved_.write(os); }
-        );
-    }
+    // (also with the slaved fluid lagged, whose state is empty: every
+    // module writes into every time directory)
+    writeStateFile
+    (
+        "state", "couplingState",
+        [&](Ostream& os) { slaved_.write(os); }
+    );
     return true;
 }
 

@@ -98,6 +98,7 @@ SourceFiles
 #include "particleImprint.H"
 #include "lubricationModel.H"
 #include "slavedFluidInertia.H"
+#include "lubricationForces.H"
 
 namespace Foam
 {
@@ -120,8 +121,9 @@ class lbmDemCoupling
         autoPtr<coupling::solidFractionModel> fraction_;
         autoPtr<coupling::particleImprint> imprint_;
 
-        //- Lubrication (null: off)
+        //- Lubrication (null: off), added at every DEM sub-step
         autoPtr<coupling::lubricationModel> lubrication_;
+        autoPtr<coupling::lubricationForces> lubricationForces_;
 
         //- Hydrodynamic force and torque of the last step (SI), in the
         //  particle order of that step
@@ -157,6 +159,9 @@ class lbmDemCoupling
 
         //- Largest overlap/D between particles (linked cells)
         scalar maxOverlap() const;
+
+        //- The walls as the lubrication model takes them
+        List<coupling::lubricationModel::wall> lubricationWalls() const;
 
 
 public:

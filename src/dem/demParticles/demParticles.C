@@ -30,6 +30,7 @@ Foam::demParticles::demParticles
 :
     solverModule(name, runTime, moduleDict),
     solver_(dict_, boxDomain::read(runTime, &dict_)),
+    restarted_(false),
     nSub_(1),
     dtSub_(0),
     wallForceMean_(solver_.domain().walls().size(), Zero),
@@ -79,7 +80,8 @@ Foam::demParticles::demParticles
 {
     Info<< "Particles (DEM) from " << dict_.objectPath() << nl;
 
-    if (readState())
+    restarted_ = readState();
+    if (restarted_)
     {
         Info<< "    initial state: read " << statePath("state") << " (DEM step "
             << solver_.nSteps() << ")" << nl;

@@ -128,6 +128,10 @@ class demParticles
         //- The physics
         dem::demSolver solver_;
 
+        //- Whether the particles were read from a state a run wrote (a
+        //  restart), not from the initial packing
+        bool restarted_;
+
         //- Sub-steps per host step and their size
         label nSub_;
         scalar dtSub_;
@@ -187,6 +191,10 @@ public:
             //- The physics: particles, walls, contact model, neighbours
             const dem::demSolver& solver() const { return solver_; }
 
+            //- Whether the run continues from a state a run wrote, not
+            //  from the initial packing
+            bool restarted() const { return restarted_; }
+
             const boxDomain& domain() const { return solver_.domain(); }
 
             //- The particles (SoA arrays; the order changes at sorts,
@@ -211,6 +219,13 @@ public:
             )
             {
                 solver_.setAddedInertia(mass, inertia);
+            }
+
+            //- Forces another module adds at every DEM step with the
+            //  contacts (nullptr: none); the object must outlive its use
+            void setExtraForces(dem::extraForces* extra)
+            {
+                solver_.setExtraForces(extra);
             }
 
             //- Sub-steps per host step and their size (s)

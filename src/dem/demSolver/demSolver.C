@@ -363,6 +363,7 @@ Foam::dem::demSolver::demSolver
     nWallContacts_(0),
     maxOverlap_(0),
     nonFinite_(false),
+    extra_(nullptr),
     snapshot_()
 {
     forAll(domain_->walls(), wi)
@@ -505,7 +506,8 @@ void Foam::dem::demSolver::step(const scalar dt)
 
         model_->applySpills(s, t);
 
-        if (dt > 0)
+        // (with extra forces the second kick follows them, below)
+        if (dt > 0 && !extra_)
         {
             kick((*s.threadStart)[t], (*s.threadStart)[t + 1], 0.5*dt);
         }
@@ -529,6 +531,15 @@ void Foam::dem::demSolver::step(const scalar dt)
     nPairContacts_ = s.nPairContacts;
     nWallContacts_ = s.nWallContacts;
     maxOverlap_ = s.maxOverlapRatio;
+
+    if (extra_)
+    {
+        extra_->add(cloud_, cloud_.f, cloud_.torque);
+        if (dt > 0)
+        {
+            kick(0, cloud_.size(), 0.5*dt);
+        }
+    }
 
     if (dt > 0)
     {

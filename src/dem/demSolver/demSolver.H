@@ -46,6 +46,7 @@ SourceFiles
 #include "particleCloud.H"
 #include "neighbourList.H"
 #include "contactModel.H"
+#include "extraForces.H"
 #include "labelPair.H"
 #include "DynamicList.H"
 #include "autoPtr.H"
@@ -107,6 +108,9 @@ class demSolver
 
         //- A position became non-finite: the step stopped there
         bool nonFinite_;
+
+        //- Forces another module adds at every step (not owned), or null
+        extraForces* extra_;
 
         //- What a snapshot keeps (the watchdog's last good state)
         struct state
@@ -186,6 +190,10 @@ public:
             }
 
             //- External force and torque per particle (the coupling hook)
+            //- Forces to add at every step with the contacts (nullptr:
+            //  none); the object must outlive its use
+            void setExtraForces(extraForces* extra) { extra_ = extra; }
+
             //- A position became non-finite in the last step (which
             //  stopped there: no neighbour search from it)
             bool nonFinite() const { return nonFinite_; }
