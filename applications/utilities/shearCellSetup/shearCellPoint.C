@@ -51,9 +51,12 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     );
     restitution = inputChecks::getScalar(cd, "restitution", 0, 1, true);
     muP = inputChecks::getScalarOrDefault(cd, "mu", 0.5, 0, GREAT, false, "Friction coefficient mu_p");
+    // Default 4: with plates as soft as the spheres, phi 0.58 at the base
+    // group fails at strain 0.28 (a sphere pressed on a plate penetrates
+    // the first fluid cells); with 4 it runs to strain 1.5
     wallKnFactor = inputChecks::getScalarOrDefault
     (
-        cd, "wallKnFactor", 1, 0, GREAT, true,
+        cd, "wallKnFactor", 4, 0, GREAT, true,
         "Stiffness of the plates' contacts over kn (rigid plates: a sphere"
         " pressed on them penetrates the first fluid cells less)"
     );
@@ -91,6 +94,7 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
 
     writeVTK = dict.getOrDefault<bool>("writeVTK", true);
+    stabilityCheck = dict.getOrDefault<bool>("stabilityCheck", true);
 
     const dictionary& simDict = dict.subOrEmptyDict("similarity");
     ReSim = inputChecks::getScalarOrDefault
@@ -136,10 +140,18 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
     }
     else
     {
-        // The largest step that keeps the plates within MaMax
+        // The largest step that keeps the plates within MaMax; dense
+        // points at most denseTauMax
         const scalar nu = muSim/rho;
         const scalar tauMa = 0.5 + std::sqrt(3.0)*MaMax*nu/(U*dx);
         tau = min(tauMax, tauMa);
+        if (phi >= densePhi && tau > denseTauMax)
+        {
+            tau = max(tauMin, denseTauMax);
+            tauNote =
+                "dense: at most " + Foam::name(denseTauMax) + " from phi "
+              + Foam::name(densePhi);
+        }
         if (tau < tauMin)
         {
             OStringStream os;
@@ -169,6 +181,29 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
     }
     dt = (tau - 0.5)*dx*dx/(3*muSim/rho);
     stepsPerStrain = 1/(gammaDot*dt);
+}
+
+
+void Foam::shearCellPoint::checkStability(const dictionary& dict) const
+{
+    if (!stabilityCheck || phi <= maxStablePhi || muP == 0)
+    {
+        return;
+    }
+    OStringStream os;
+    os  << "phi " << phi << " with friction (mu_p " << muP << ") is above "
+        << maxStablePhi << ", the densest solid fraction measured stable."
+        << nl
+        << "    Measured at the base group (D_p 0.071 mm, eta_f 0.0206 Pa s,"
+        << " gammadot 1056 1/s, 8 cells per D_p, tau 0.8): phi 0.58 runs to"
+        << " strain 1.5 with wallKnFactor 4; phi 0.60 stops on a density"
+        << " excursion at strain 0.45-0.63 with wallKnFactor 1, 4 or 10, with"
+        << " or without lubrication. Frictionless spheres (contact/mu 0) run"
+        << " at phi 0.58." << nl
+        << "    Use phi <= " << maxStablePhi << ", or 'stabilityCheck off;'"
+        << " to run it anyway (the watchdog then stops it and writes the last"
+        << " good state)";
+    inputChecks::fatal(dict, "phi", os.str());
 }
 
 
@@ -207,6 +242,7 @@ Foam::shearCellPoint::shearCellPoint(const dictionary& dict)
     muSim = s*mu;
     knSim = s*kn;
 
+    checkStability(dict);
     chooseLattice(dict);
     demSteps();
 }
@@ -301,8 +337,8 @@ void Foam::shearCellPoint::print(Ostream& os) const
         << cells[0] << " x " << cells[1] << " x " << cells[2]
         << " cells" << nl
         << "    tau = " << tau << " (in [" << tauMin << ", " << tauMax
-        << "], plates' lattice Mach " << Ma << " <= " << MaMax << ")"
-        << nl
+        << "], plates' lattice Mach " << Ma << " <= " << MaMax
+        << (tauNote.empty() ? "" : "; ") << tauNote.c_str() << ")" << nl
         << "    dt = " << dt << " s, " << stepsPerStrain
         << " lattice steps per unit strain" << nl
         << "DEM" << nl

@@ -64,6 +64,7 @@ public:
         scalar MaMax, tauMin, tauMax;
         scalar ReSim;               //!< 0: no similarity
         bool writeVTK;              //!< VTK output of the modules
+        bool stabilityCheck;        //!< refuse phi above maxStablePhi
 
 
     // Public Data: derived
@@ -77,6 +78,19 @@ public:
         label cells[3];
         scalar contactTime, demStep;
         label subSteps;
+        string tauNote;             //!< why tau is below its range's top
+
+
+    // Measured limits (base group, see doc/stability.md)
+
+        //- Densest frictional solid fraction measured stable
+        static constexpr scalar maxStablePhi = 0.585;
+
+        //- From this solid fraction the chosen tau is at most denseTauMax
+        //  (phi 0.58 ran to strain 1.5 at tau 0.8, failed at strain 0.6 at
+        //  tau 1.0)
+        static constexpr scalar densePhi = 0.56;
+        static constexpr scalar denseTauMax = 0.8;
 
 
 private:
@@ -85,6 +99,9 @@ private:
 
         void read(const dictionary& dict);
         void chooseLattice(const dictionary& dict);
+
+        //- Refuse a point denser than measured stable (stabilityCheck)
+        void checkStability(const dictionary& dict) const;
         void demSteps();
 
 

@@ -42,7 +42,7 @@ Usage
         knExponent  1;          // kn ~ (Dmax/Dref)^knExponent
         restitution 0.7;
         mu          0.5;        // mu_p
-        wallKnFactor 1;         // the plates' stiffness over kn
+        wallKnFactor 4;         // the plates' stiffness over kn (default 4)
     }
     gammaDot        1056;       // 1/s
     box             (8 8 8);    // in Dmax; plates on z, periodic x, y
@@ -54,7 +54,15 @@ Usage
                                 // (tau auto: chosen, the default)
     similarity      { Re 0.3; } // optional: Stokes-limit similarity
     writeVTK        yes;        // VTK output of the fluid and particles
+    stabilityCheck  yes;        // refuse frictional phi above 0.585
     \endverbatim
+
+    Measured limits (the base group; doc/stability.md): frictional packings
+    denser than phi 0.585 are refused (phi 0.60 stops on a density
+    excursion at strain 0.45-0.63 for every setting tried), unless
+    stabilityCheck is off; from phi 0.56 the chosen tau is at most 0.8;
+    the plates are 4 times stiffer than the spheres by default (as soft as
+    the spheres, phi 0.58 fails at strain 0.28).
 
 \*---------------------------------------------------------------------------*/
 

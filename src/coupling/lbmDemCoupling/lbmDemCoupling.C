@@ -82,28 +82,7 @@ Foam::scalar Foam::lbmDemCoupling::maxOverlap() const
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::lbmDemCoupling::lbmDemCoupling
-(
-    const word& name,
-    Time& runTime,
-    const dictionary& moduleDict
-)
-:
-    solverModule(name, runTime, moduleDict),
-    fluid_(lookupModule<lbmFluid>("fluid", "fluid")),
-    particles_(lookupModule<demParticles>("particles", "particles")),
-    force_(),
-    torque_(),
-    fixedParticles_(false),
-    imprinted_(false),
-    implicitSlaved_(true),
-    slaved_(),
-    slavedSnapshot_(),
-    lubricationWallForce_(fluid_.domain().walls().size(), Zero),
-    seconds_{0, 0, 0, 0},
-    reportSteps_(0)
+void Foam::lbmDemCoupling::checkCase() const
 {
     const lbm::latticeUnits& u = fluid_.units();
     const scalar dx = u.dx();
@@ -162,6 +141,66 @@ Foam::lbmDemCoupling::lbmDemCoupling
             << " with the particles module alone first";
         inputChecks::fatal(dict_, "maxOverlap", os.str());
     }
+}
+
+
+void Foam::lbmDemCoupling::printSummary(const word& weightingName) const
+{
+    const scalar dx = fluid_.units().dx();
+    const dem::particleCloud& c = particles_.cloud();
+
+    Info<< "Coupling (partially saturated cells) of " << fluid_.name()
+        << " and " << particles_.name() << nl
+        << "    solid fraction " << dict_.getOrDefault<word>("solidFraction", "planeCut")
+        << ", weighting " << weightingName << nl
+        << "    " << c.size() << " particles, D/dx in ["
+        << (c.size() ? 2*min(c.radius)/dx : 0) << ", "
+        << (c.size() ? 2*max(c.radius)/dx : 0) << "]" << nl;
+    if (fixedParticles_)
+    {
+        Info<< "    particles fixed: positions and velocities as read" << nl;
+    }
+    if (lubrication_)
+    {
+        lubrication_->print(Info);
+    }
+    else
+    {
+        Info<< "    lubrication off" << nl;
+    }
+    Info<< "    slaved fluid "
+        << (
+               implicitSlaved_
+             ? "implicit: accelerated with the spheres in their sub-steps"
+             : "lagged: its inertia felt one lattice step late"
+           ) << nl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::lbmDemCoupling::lbmDemCoupling
+(
+    const word& name,
+    Time& runTime,
+    const dictionary& moduleDict
+)
+:
+    solverModule(name, runTime, moduleDict),
+    fluid_(lookupModule<lbmFluid>("fluid", "fluid")),
+    particles_(lookupModule<demParticles>("particles", "particles")),
+    force_(),
+    torque_(),
+    fixedParticles_(false),
+    imprinted_(false),
+    implicitSlaved_(true),
+    slaved_(),
+    slavedSnapshot_(),
+    lubricationWallForce_(fluid_.domain().walls().size(), Zero),
+    seconds_{0, 0, 0, 0},
+    reportSteps_(0)
+{
+    checkCase();
 
     fraction_ = coupling::solidFractionModel::New(dict_);
 
@@ -176,12 +215,12 @@ Foam::lbmDemCoupling::lbmDemCoupling
         weightingName == "fraction"
       ? coupling::particleImprint::weighting::fraction
       : coupling::particleImprint::weighting::NobleTorczynski,
-        tau
+        fluid_.units().tau()
     );
 
     lubrication_ = coupling::lubricationModel::New
     (
-        dict_, u.nu()*u.rho(), dx
+        dict_, fluid_.units().nu()*fluid_.units().rho(), fluid_.units().dx()
     );
 
     fixedParticles_ =
@@ -216,31 +255,7 @@ Foam::lbmDemCoupling::lbmDemCoupling
     fluid_.setDriver(name);
     particles_.setDriver(name);
 
-    Info<< "Coupling (partially saturated cells) of " << fluid_.name()
-        << " and " << particles_.name() << nl
-        << "    solid fraction " << dict_.getOrDefault<word>("solidFraction", "planeCut")
-        << ", weighting " << weightingName << nl
-        << "    " << c.size() << " particles, D/dx in ["
-        << (c.size() ? 2*min(c.radius)/dx : 0) << ", "
-        << (c.size() ? 2*max(c.radius)/dx : 0) << "]" << nl;
-    if (fixedParticles_)
-    {
-        Info<< "    particles fixed: positions and velocities as read" << nl;
-    }
-    if (lubrication_)
-    {
-        lubrication_->print(Info);
-    }
-    else
-    {
-        Info<< "    lubrication off" << nl;
-    }
-    Info<< "    slaved fluid "
-        << (
-               implicitSlaved_
-             ? "implicit: accelerated with the spheres in their sub-steps"
-             : "lagged: its inertia felt one lattice step late"
-           ) << nl;
+    printSummary(weightingName);
 }
 
 

@@ -160,6 +160,14 @@ class lbmDemCoupling
         //- Largest overlap/D between particles (linked cells)
         scalar maxOverlap() const;
 
+        //- Refuse what the coupling cannot resolve: particles below
+        //  minCellsPerDiameter, tau above the drag's range, an initial
+        //  packing that overlaps
+        void checkCase() const;
+
+        //- The settings, for the log
+        void printSummary(const word& weightingName) const;
+
         //- The walls as the lubrication model takes them
         List<coupling::lubricationModel::wall> lubricationWalls() const;
 
