@@ -8,14 +8,10 @@
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
-copyCase lbmDem/shearCell base
-rm -rf base/0
+smallShearCell base
 d=base/system/shearCellDict
-setEntry $d box "(4 4 4)"
-setEntry $d cellsPerDiameter 6
 setEntry $d endStrain 0.25
 setEntry $d averageFrom 0
-addEntry $d writeVTK no
 cat > base/system/sweepDict <<'DICT'
 FoamFile { version 2.0; format ascii; class dictionary; object sweepDict; }
 groups
@@ -73,6 +69,32 @@ grep -E '^bad .* refused:.*MaMax' $t > /dev/null || fail "the refused point's re
 awk '!/^#/ && $NF == "ok" && !($8 > 1 && $8 < 3) { bad = 1 } END { exit bad }' $t \
     || fail "an ok row without a plausible eta_r: $(grep ' ok$' $t | head -2)"
 note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad' $t | awk '{ print $NF }' | cut -c1-60))"
+
+# Stopped from elsewhere as Ctrl-C does (SIGTERM to the runner): the running
+# point writes its state, the points not yet started do not start
+sed -e 's/^directory .*/directory "..\/sweep2";/' \
+    -e 's/^    tiny .*$/    tiny    { phi (0.1 0.2 0.3); gammaDot 1056; endStrain 6; }/' \
+    -e '/^    bad /d' -e '/^    slow /d' base/system/sweepDict > base/system/sweepDict2
+setsid shearCellSweep -case base -dict base/system/sweepDict2 > log.stop 2>&1 &
+runner=$!
+for i in $(seq 1 600)
+do
+    [ -f sweep2/runner.pid ] && ls sweep2/tiny/*/running > /dev/null 2>&1 \
+        && grep -qs '^Step' sweep2/tiny/*/log.lbmDemFoam && break
+    kill -0 $runner 2> /dev/null || fail "the sweep ended before it was stopped: $(tail -3 log.stop)"
+    sleep 0.5
+done
+kill -TERM "$(cat sweep2/runner.pid)"
+for i in $(seq 1 120); do kill -0 $runner 2> /dev/null || break; sleep 0.5; done
+kill -0 $runner 2> /dev/null && fail "the sweep did not stop within 60 s of SIGTERM"
+wait $runner
+status=$?
+[ $status -eq 130 ] || fail "the stopped sweep ended $status, not 130: $(tail -3 log.stop)"
+started=$(ls sweep2/tiny/*/log.lbmDemFoam 2> /dev/null | wc -l)
+[ "$started" -eq 1 ] || fail "$started points started, expected only the one running when stopped"
+find sweep2/tiny -mindepth 2 -maxdepth 2 -name '[0-9]*' ! -name 0 | grep -q . \
+    || fail "the stopped point wrote no state"
+note "ok: stopped by SIGTERM to the runner: the running point wrote its state, the other 2 did not start"
 
 echo "PASS"
 #------------------------------------------------------------------------------

@@ -306,7 +306,7 @@ void writeLiggghts
         inputChecks::getLabelOrDefault(ld, "sampleInterval", 10, 1, labelMax);
     ls.writeInterval =
         inputChecks::getLabelOrDefault(ld, "writeInterval", 1000, 1, labelMax);
-    ls.track = ld.getOrDefault<labelList>("track", labelList());
+    ls.track = inputChecks::getListOrDefault<labelList>(ld, "track", labelList());
     ls.thermoInterval = max(ls.nSteps/10, label(1));
 
     dem::liggghtsInput(solver).write(dir, ls);

@@ -87,9 +87,10 @@ public:
         static constexpr scalar maxStablePhi = 0.585;
 
         //- From this solid fraction the chosen tau is at most denseTauMax
-        //  (phi 0.58 ran to strain 1.5 at tau 0.8, failed at strain 0.6 at
-        //  tau 1.0)
-        static constexpr scalar densePhi = 0.56;
+        //  (at tau 1.0 in a 6 D_p box phi 0.55 failed at strain 0.78 and
+        //  0.58 at 0.6; at tau 0.8 phi 0.55 ran to strain 1 and 0.58 to
+        //  1.5 in an 8 D_p box)
+        static constexpr scalar densePhi = 0.5;
         static constexpr scalar denseTauMax = 0.8;
 
 

@@ -60,7 +60,7 @@ Usage
     Measured limits (the base group; doc/stability.md): frictional packings
     denser than phi 0.585 are refused (phi 0.60 stops on a density
     excursion at strain 0.45-0.63 for every setting tried), unless
-    stabilityCheck is off; from phi 0.56 the chosen tau is at most 0.8;
+    stabilityCheck is off; from phi 0.5 the chosen tau is at most 0.8;
     the plates are 4 times stiffer than the spheres by default (as soft as
     the spheres, phi 0.58 fails at strain 0.28).
 

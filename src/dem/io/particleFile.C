@@ -33,7 +33,7 @@ Foam::dictionary Foam::dem::particleFile::read
 
     const scalarList D
     (
-        inputChecks::get<scalarList>(dict, "diameter", "Diameters (m)")
+        inputChecks::getList<scalarList>(dict, "diameter", "Diameters (m)")
     );
     const vectorField x
     (

@@ -137,7 +137,7 @@ Foam::boxDomain::boxDomain(const dictionary& dict)
 {
     const wordList periodicNames
     (
-        dict.getOrDefault<wordList>("periodic", wordList())
+        inputChecks::getListOrDefault<wordList>(dict, "periodic", wordList())
     );
     for (const word& p : periodicNames)
     {

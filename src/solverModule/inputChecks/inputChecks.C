@@ -76,6 +76,38 @@ void Foam::inputChecks::fatal
 }
 
 
+void Foam::inputChecks::checkListEntry
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (!e || !e->isStream() || e->stream().empty())
+    {
+        fatal(dict, key, "Entry '" + key + "' must be a list, e.g. (a b)");
+    }
+    const ITstream& is = e->stream();
+    const token& t0 = is[0];
+    const bool open =
+        t0.isPunctuation() && t0.pToken() == token::BEGIN_LIST;
+    const bool sized =
+        t0.isLabel() && t0.labelToken() >= 0 && is.size() > 1
+     && is[1].isPunctuation()
+     && (
+            is[1].pToken() == token::BEGIN_LIST
+         || is[1].pToken() == token::BEGIN_BLOCK
+        );
+    if (!open && !sized)
+    {
+        OStringStream os;
+        os  << "Entry '" << key << "' must be a list, e.g. (a b), not "
+            << is;
+        fatal(dict, key, os.str());
+    }
+}
+
+
 std::string Foam::inputChecks::listText(const wordList& words)
 {
     std::string s("(");

@@ -108,6 +108,43 @@ T get(const dictionary& dict, const word& key, const std::string& hint = "")
     return dict.get<T>(key, keyType::LITERAL);
 }
 
+//- Refuse an entry that is not a list "( ... )" or "N( ... )" with N >= 0
+//  (OpenFOAM's List reader aborts on a negative size such as "-1")
+void checkListEntry(const dictionary& dict, const word& key);
+
+//- A mandatory list entry (List<T>), refused clearly if it is not a list
+template<class ListType>
+ListType getList
+(
+    const dictionary& dict,
+    const word& key,
+    const std::string& hint = ""
+)
+{
+    if (dict.found(key, keyType::LITERAL))
+    {
+        checkListEntry(dict, key);
+    }
+    return get<ListType>(dict, key, hint);
+}
+
+//- An optional list entry (List<T>), refused clearly if it is not a list
+template<class ListType>
+ListType getListOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const ListType& deflt
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+    checkListEntry(dict, key);
+    return dict.get<ListType>(key, keyType::LITERAL);
+}
+
 } // End namespace inputChecks
 } // End namespace Foam
 

@@ -5,6 +5,7 @@
 
 #include "solverModuleList.H"
 #include "OFstream.H"
+#include "IFstream.H"
 #include "argList.H"
 #include "timeSelector.H"
 #include "functionObjectList.H"
@@ -181,6 +182,18 @@ void Foam::solverModuleList::setDeltaT()
 
     const scalar nSteps =
         (runTime_.endTime().value() - runTime_.value())/dt;
+
+    // The step index is a label: a run it cannot count is refused
+    if (!(nSteps < 0.5*labelMax))
+    {
+        OStringStream os;
+        os  << "endTime " << runTime_.endTime().value() << " s is "
+            << nSteps << " steps of deltaT = " << dt << " s, more than a"
+            << " run can count (" << label(0.5*labelMax) << ")." << nl
+            << "    A value that works: endTime "
+            << runTime_.value() + 1000*dt << " (1000 steps)";
+        inputChecks::fatal(runTime_.controlDict(), "endTime", os.str());
+    }
 
     Info<< "Steps to endTime " << runTime_.endTime().value() << " s: "
         << label(nSteps + 0.5) << nl << endl;
@@ -430,6 +443,39 @@ void Foam::solverModuleList::markComplete() const
 }
 
 
+Foam::label Foam::solverModuleList::readTimeIndex(const instant& t) const
+{
+    const fileName path(runTime_.path()/t.name()/"uniform"/"time");
+    IFstream is(path);
+    if (!is.good())
+    {
+        FatalIOErrorInFunction(is)
+            << "Cannot open " << path << " (the time and step index of a"
+            << " restart)" << exit(FatalIOError);
+    }
+    IOobject io("time", t.name(), "uniform", runTime_);
+    if (!io.readHeader(is))
+    {
+        FatalIOErrorInFunction(is)
+            << "No FoamFile header in " << path << ": the file is damaged."
+            << nl << "    Restart from an earlier time directory, or delete"
+            << " this one" << exit(FatalIOError);
+    }
+    const dictionary dict(is);
+    const label index = dict.get<label>("index");
+    const scalar value = dict.get<scalar>("value");
+    if (index < 0 || mag(value - t.value()) > 1e-6*mag(t.value()) + VSMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Time " << value << " with index " << index << " does not"
+            << " belong to time directory " << t.name() << ": the file is"
+            << " damaged." << nl << "    Restart from an earlier time"
+            << " directory, or delete this one" << exit(FatalIOError);
+    }
+    return index;
+}
+
+
 void Foam::solverModuleList::startFromCompleteTime()
 {
     const scalar start =
@@ -445,6 +491,15 @@ void Foam::solverModuleList::startFromCompleteTime()
     const instant now(runTime_.value(), runTime_.timeName());
     if (complete(now))
     {
+        if (now.value() > start*(1 + 1e-12) + VSMALL)
+        {
+            // A restart: the time's index must be that of its uniform/time
+            const label index = readTimeIndex(now);
+            if (index != runTime_.timeIndex())
+            {
+                runTime_.setTime(now, index);
+            }
+        }
         return;
     }
     for (label i = times.size() - 1; i >= 0; --i)
@@ -456,7 +511,12 @@ void Foam::solverModuleList::startFromCompleteTime()
                 << " run stopped while writing it, no uniform/complete):"
                 << " starting from " << times[i].name() << " instead"
                 << endl;
-            runTime_.setTime(times[i], 0);
+            runTime_.setTime
+            (
+                times[i],
+                times[i].value() > start*(1 + 1e-12) + VSMALL
+              ? readTimeIndex(times[i]) : 0
+            );
             return;
         }
     }

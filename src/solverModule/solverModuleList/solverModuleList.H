@@ -118,9 +118,13 @@ class solverModuleList
         //- Mark the current time directory complete
         void markComplete() const;
 
+        //- The step index of time directory t, from its uniform/time; a
+        //  FatalIOError naming the file if it is missing or damaged
+        label readTimeIndex(const instant& t) const;
+
         //- On a restart, go back from a time directory that a kill cut
         //  short (not marked complete) to the last complete one, or to the
-        //  start time
+        //  start time; check the index of the time started from
         void startFromCompleteTime();
 
 

@@ -60,7 +60,7 @@ Foam::functionObjects::particleTrack::particleTrack
 bool Foam::functionObjects::particleTrack::read(const dictionary& dict)
 {
     demFunctionObject::read(dict);
-    ids_ = inputChecks::get<labelList>(dict, "ids", "Particle ids to track");
+    ids_ = inputChecks::getList<labelList>(dict, "ids", "Particle ids to track");
     const label n = module().cloud().size();
     for (const label id : ids_)
     {

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "plateStress.H"
+#include "inputChecks.H"
 #include "demParticles.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -73,7 +74,7 @@ bool Foam::functionObjects::plateStress::read(const dictionary& dict)
     const boxDomain& d = module().domain();
     if (dict.found("walls"))
     {
-        const wordList names(dict.get<wordList>("walls"));
+        const wordList names(inputChecks::getList<wordList>(dict, "walls"));
         walls_.setSize(names.size());
         forAll(names, i)
         {

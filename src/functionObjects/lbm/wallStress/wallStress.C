@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "wallStress.H"
+#include "inputChecks.H"
 #include "lbmFluid.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -76,7 +77,7 @@ bool Foam::functionObjects::wallStress::read(const dictionary& dict)
     const auto& all = f.domain().walls();
     if (dict.found("walls"))
     {
-        const wordList names(dict.get<wordList>("walls"));
+        const wordList names(inputChecks::getList<wordList>(dict, "walls"));
         walls_.setSize(names.size());
         forAll(names, i)
         {
