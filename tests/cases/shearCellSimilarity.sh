@@ -4,12 +4,13 @@
 # cells per D_p, the same packing) run directly at Re_p = 0.1 and mapped
 # from Re_sim = 0.3 (eta_f and k_n lowered 3-fold, stresses mapped back)
 # gives the same relative viscosity within three combined standard errors
-# plus the systematic difference measured in doc/study.md (2 %); the mapped
-# point says so in its row and costs a third of the steps.
+# plus the largest systematic difference measured in doc/study.md (0.5 %);
+# the mapped point says so in its row and costs a third of the steps. A
+# point denser than the similarity's phiMax is not mapped.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
-bias=0.02
+bias=0.005
 
 smallShearCell base
 d=base/system/shearCellDict
@@ -41,6 +42,15 @@ awk -v a=$ed -v sa=$sd -v b=$em -v sb=$sm -v bias=$bias '
         exit !((b - a)^2 <= tol^2)
     }' || fail "mapped and direct eta_r differ beyond the tolerance"
 note "ok: eta_r direct $ed +- $sd ($nd steps), mapped $em +- $sm ($nm steps)"
+
+# Above phiMax (default 0.55) the point runs directly
+setEntry $d phi 0.58
+setEntry $d gammaDot 351
+foamDictionary $d -entry similarity -set "{ Re 0.3; }" > /dev/null
+(cd base && shearCellSetup > log.dense 2>&1) || fail "shearCellSetup at phi 0.58 failed: $(tail -5 base/log.dense)"
+checkGrep base/log.dense "similarity not applied: phi 0.58 is above its phiMax 0.55" "phi 0.58 not mapped"
+f=$(foamDictionary base/constant/shearCellValues -entry similarityFactor -value)
+checkRange "$f" 1 1 "similarity factor at phi 0.58"
 
 echo "PASS"
 #------------------------------------------------------------------------------

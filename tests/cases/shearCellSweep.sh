@@ -3,8 +3,9 @@
 # The sweep runner on a tiny sweep (2 x 2 points of a few hundred steps, a
 # refused point, a longer one): the results table has its columns and a row
 # per point, the refused point is reported with its reason while the others
-# finish, a sweep killed while a point runs resumes (the finished points
-# kept, the killed one rerun) and ends with every good point done.
+# finish, the most expensive point starts first, a sweep killed while a
+# point runs resumes (the finished points kept, the killed one rerun) and
+# ends with every good point done.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -18,22 +19,26 @@ groups
 {
     tiny    { phi (0.1 0.2); gammaDot (528 1056); }
     bad     { phi 0.1; gammaDot 1e7; }          // Ma far above 0.1 at tau 0.8
-    slow    { phi 0.1; gammaDot 1056; endStrain 1.5; }
+    slow    { phi 0.1; gammaDot 1056; endStrain 60; }  // outlasts the tiny ones
 }
-pointsAtATime   1;
+pointsAtATime   2;
 threadsPerPoint 1;
 directory       "../sweep";
 DICT
 
-# Killed (SIGKILL of the runner and its points) while the slow point runs
+# Killed (SIGKILL of the runner and its points) while the slow point runs,
+# once the tiny ones have run beside it
 setsid shearCellSweep -case base > log.first 2>&1 &
 runner=$!
 for i in $(seq 1 600)
 do
-    [ -f sweep/slow/phi0.1_gd1056/running ] && grep -q '^Step' sweep/slow/phi0.1_gd1056/log.lbmDemFoam 2>/dev/null && break
-    sleep 0.5
+    [ "$(ls sweep/tiny/*/result 2>/dev/null | wc -l)" -eq 4 ] && break
+    [ -f sweep/slow/phi0.1_gd1056/result ] && break
+    sleep 0.2
 done
-[ -f sweep/slow/phi0.1_gd1056/running ] || fail "the slow point never ran: $(tail -5 log.first)"
+[ -f sweep/slow/phi0.1_gd1056/running ] || fail "the slow point was not running when the tiny ones were done: $(tail -5 log.first)"
+[ "$(head -1 sweep/jobs.txt)" = "shearCellRunPoint -threads 1 $PWD/sweep/slow/phi0.1_gd1056" ] \
+    || fail "the most expensive point is not the first job: $(head -1 sweep/jobs.txt)"
 points=$(cat sweep/runner.pgid)
 kill -KILL -- -"$runner" -"$points" 2>/dev/null
 wait "$runner" 2>/dev/null
@@ -74,7 +79,8 @@ note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad'
 # point writes its state, the points not yet started do not start
 sed -e 's/^directory .*/directory "..\/sweep2";/' \
     -e 's/^    tiny .*$/    tiny    { phi (0.1 0.2 0.3); gammaDot 1056; endStrain 6; }/' \
-    -e '/^    bad /d' -e '/^    slow /d' base/system/sweepDict > base/system/sweepDict2
+    -e '/^    bad /d' -e '/^    slow /d' -e 's/^pointsAtATime .*/pointsAtATime   1;/' \
+    base/system/sweepDict > base/system/sweepDict2
 setsid shearCellSweep -case base -dict base/system/sweepDict2 > log.stop 2>&1 &
 runner=$!
 for i in $(seq 1 600)

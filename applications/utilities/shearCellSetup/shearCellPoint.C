@@ -70,10 +70,15 @@ void Foam::shearCellPoint::read(const dictionary& dict)
         " saturated cells falls quickly below)"
     );
     endStrain = inputChecks::getPositive(dict, "endStrain", "Strain gammadot t at the end");
+    // Measured (doc/study.md, Allrun-steady): at phi 0.3 eta_r is steady
+    // from strain 1; at phi 0.5 its mean over strain 1-2 is 30 % above
+    // that over 2-8
     averageFrom = inputChecks::getScalarOrDefault
     (
-        dict, "averageFrom", 1, 0, endStrain, false,
-        "Strain from which the results are averaged"
+        dict, "averageFrom", min(phi < 0.5 ? 1.0 : 2.0, 0.5*endStrain),
+        0, endStrain, false,
+        "Strain from which the results are averaged (default 1 below"
+        " phi 0.5, 2 from it)"
     );
 
     const dictionary& sd = dict.subOrEmptyDict("steadyState");
@@ -89,7 +94,15 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     );
 
     const dictionary& ld = dict.subOrEmptyDict("lattice");
-    MaMax = inputChecks::getScalarOrDefault(ld, "MaMax", 0.1, 0, 0.3, true);
+    // The stability map (doc/stability.md): at phi 0.55 the shear cell
+    // was unstable at Ma 0.1 (tau 0.8, and BGK at every tau), stable at
+    // Ma 0.03 up to tau 0.8
+    MaMax = inputChecks::getScalarOrDefault
+    (
+        ld, "MaMax", phi >= densePhi ? 0.03 : 0.1, 0, 0.3, true,
+        "Largest lattice Mach number of the plates (default 0.1, 0.03"
+        " from phi 0.5)"
+    );
     tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
 
@@ -97,6 +110,15 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     stabilityCheck = dict.getOrDefault<bool>("stabilityCheck", true);
 
     const dictionary& simDict = dict.subOrEmptyDict("similarity");
+    // Measured (doc/study.md): the mapping keeps eta_r at phi 0.3 and,
+    // within its noise, at 0.55; at 0.58 it halves it (Re_sim 0.1) or
+    // fails (Re_sim 0.3): near jamming the particles' inertia matters
+    // even at Re_p 0.03
+    similarityPhiMax = inputChecks::getScalarOrDefault
+    (
+        simDict, "phiMax", 0.55, 0, 1, true,
+        "Densest solid fraction mapped (denser points run directly)"
+    );
     ReSim = inputChecks::getScalarOrDefault
     (
         simDict, "Re", 0, 0, GREAT, false,
@@ -186,7 +208,19 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
 
 void Foam::shearCellPoint::checkStability(const dictionary& dict) const
 {
-    if (!stabilityCheck || phi <= maxStablePhi || muP == 0)
+    if (muP == 0)
+    {
+        return;
+    }
+    if (phi > 0.565 && (phi <= maxStablePhi || !stabilityCheck))
+    {
+        WarningInFunction
+            << "phi " << phi << " with friction: 3 of 8 runs at phi"
+            << " 0.57-0.58 (base group, 6 D_p box) were stopped by a"
+            << " watchdog at strain 0.3-2.7 (doc/stability.md); the run"
+            << " stays restartable if it is" << endl;
+    }
+    if (!stabilityCheck || phi <= maxStablePhi)
     {
         return;
     }
@@ -238,7 +272,7 @@ Foam::shearCellPoint::shearCellPoint(const dictionary& dict)
     Rep = rho*gammaDot*sqr(Dmax)/mu;
     kappa = kn/(mu*gammaDot*Dmax);
 
-    s = (ReSim > 0 && Rep < ReSim) ? Rep/ReSim : 1;
+    s = (ReSim > 0 && Rep < ReSim && phi <= similarityPhiMax) ? Rep/ReSim : 1;
     muSim = s*mu;
     knSim = s*kn;
 
@@ -326,6 +360,12 @@ void Foam::shearCellPoint::print(Ostream& os) const
             << " (simulated " << muSim << " Pa s, " << knSim
             << " N/m), kappa kept, stresses mapped back by 1/s = "
             << 1/s << nl;
+    }
+    else if (ReSim > 0 && phi > similarityPhiMax && Rep < ReSim)
+    {
+        os  << "Stokes-limit similarity not applied: phi " << phi
+            << " is above its phiMax " << similarityPhiMax
+            << " (run directly at Re_p " << Rep << ")" << nl;
     }
     else if (ReSim > 0)
     {

@@ -22,7 +22,8 @@ Description
       simulated Re_sim, inertia is negligible and the point is run with the
       fluid viscosity and the contact stiffness both lowered by
       s = Re_p/Re_sim (kappa kept, the cost divided by s), the stresses
-      mapped back by 1/s;
+      mapped back by 1/s; points denser than its phiMax (default 0.55,
+      where it was measured to hold) run directly;
     - the run: end time and averaging window from strains.
 
     The stiffness scales with the diameter: k_n = k_n,ref (D/D_ref)^p
@@ -63,6 +64,7 @@ public:
         scalar steadyWindow, steadyTolerance;   //!< window 0: no early stop
         scalar MaMax, tauMin, tauMax;
         scalar ReSim;               //!< 0: no similarity
+        scalar similarityPhiMax;    //!< denser points are not mapped
         bool writeVTK;              //!< VTK output of the modules
         bool stabilityCheck;        //!< refuse phi above maxStablePhi
 

@@ -48,11 +48,14 @@ Usage
     box             (8 8 8);    // in Dmax; plates on z, periodic x, y
     cellsPerDiameter 8;
     endStrain       3;
-    averageFrom     1;          // strain
+    averageFrom     1;          // strain (default 1 below phi 0.5, 2 from
+                                // it: Allrun-steady of viscosityScaling)
     steadyState     { window 1; tolerance 0.02; }   // optional early stop
     lattice         { MaMax 0.1; tauMin 0.55; tauMax 1; }  // or { tau 0.8; }
+                                // (MaMax default 0.1, 0.03 from phi 0.5)
                                 // (tau auto: chosen, the default)
-    similarity      { Re 0.3; } // optional: Stokes-limit similarity
+    similarity      { Re 0.3; phiMax 0.55; }  // optional: Stokes-limit
+                                // similarity, up to phiMax (default 0.55)
     writeVTK        yes;        // VTK output of the fluid and particles
     stabilityCheck  yes;        // refuse frictional phi above 0.585
     \endverbatim

@@ -111,8 +111,10 @@ void Foam::lbmDemCoupling::checkCase() const
     }
 
     // Relaxation time: the hydrodynamic radius shrinks with tau
+    // (tau comes back from the time step: tau 1.5 as given reads
+    // 1.5 + round-off)
     const scalar tauMax = 1.5;
-    if (tau > tauMax)
+    if (tau > tauMax*(1 + 1e-9))
     {
         OStringStream os;
         os  << "tau = " << tau << " is above " << tauMax << ", the largest"
@@ -122,6 +124,48 @@ void Foam::lbmDemCoupling::checkCase() const
             << "    A value that works: tau 1 (deltaT = "
             << u.deltaTForTau(1.0) << " s)";
         inputChecks::fatal(fluid_.dict(), u.stepKey(), os.str());
+    }
+
+    // The lattice Mach number with particles (doc/stability.md, the
+    // stability map of the shear cell): every run at Ma 0.3 was unstable;
+    // at phi 0.55 Ma 0.1 was with tau 0.8 and 1.5 and with BGK; Ma 0.03
+    // ran with every collision up to tau 0.8, at tau 1.5 only Ma 0.01
+    const scalar Ma = u.Ma(fluid_.referenceSpeed());
+    const scalar MaMax = 0.1, MaSafe = 0.03;
+    if (c.size() && Ma > MaMax*(1 + 1e-9))
+    {
+        OStringStream os;
+        os  << "The fastest wall moves at lattice Mach " << Ma << ", above "
+            << MaMax << ", the largest accepted with particles: every"
+            << " sheared suspension measured at Ma 0.3 became unstable, and"
+            << " at phi 0.55 some at Ma 0.1 (doc/stability.md)." << nl
+            << "    A value that works: Ma " << MaSafe << " (deltaT = "
+            << u.deltaTForMa(MaSafe, fluid_.referenceSpeed()) << " s)";
+        inputChecks::fatal(fluid_.dict(), u.stepKey(), os.str());
+    }
+    if (c.size() && Ma > MaSafe*(1 + 1e-9))
+    {
+        WarningInFunction
+            << "Lattice Mach " << Ma << " with particles: at phi 0.55 the"
+            << " shear cell was unstable at Ma 0.1 with tau 0.8 and with"
+            << " BGK; Ma " << MaSafe << " ran with every collision up to"
+            << " tau 0.8 (doc/stability.md)" << endl;
+    }
+    if (c.size() && tau > 1 && Ma > 0.01*(1 + 1e-9))
+    {
+        WarningInFunction
+            << "tau " << tau << " at lattice Mach " << Ma << " with"
+            << " particles: at tau 1.5 the shear cell at phi 0.55 was"
+            << " unstable from Ma 0.03, at phi 0.3 from Ma 0.1 (TRT);"
+            << " tau <= 1 is safer (doc/stability.md)" << endl;
+    }
+    if (c.size() && fluid_.collisionType() == "BGK" && tau < 0.8)
+    {
+        WarningInFunction
+            << "BGK at tau " << tau << " with particles: in the shear cell"
+            << " at phi 0.3 its eta_r was 20-24 % (tau 0.55) and 71-131 %"
+            << " (tau 0.506) above TRT's; use TRT, or tau >= 0.8"
+            << " (doc/stability.md)" << endl;
     }
 
     // Overlapping particles of the initial packing (a state a run wrote

@@ -22,6 +22,14 @@ namespace Foam
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::word Foam::lbmFluid::collisionType() const
+{
+    return dict_.isDict("collision")
+        ? dict_.subDict("collision").get<word>("type")
+        : dict_.getOrDefault<word>("collision", "TRT");
+}
+
+
 Foam::scalar Foam::lbmFluid::referenceSpeed() const
 {
     scalar U = domain_->maxWallSpeed();
@@ -244,6 +252,18 @@ Foam::lbmFluid::lbmFluid
     );
 
     solver_->setStatsInterval(checkInterval_);
+
+    // Measured (doc/stability.md, the stability map): Couette flow's wall
+    // stress is off by 2 % (TRT 3/16, Ma 0.1) to 10 % (TRT 1/4, Ma 0.3) in
+    // single precision at tau 0.506, exact to 1e-5 from tau 0.55
+    if (solver_->precision() == "single" && units_->tau() < 0.55)
+    {
+        WarningInFunction
+            << "tau " << units_->tau() << " in single precision: at tau"
+            << " 0.506 the wall stress of Couette flow was off by 2-10 %"
+            << " (doc/stability.md); use precision double, or tau >= 0.55"
+            << endl;
+    }
 
     printSetup();
 

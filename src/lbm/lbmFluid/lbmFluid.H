@@ -140,9 +140,6 @@ class lbmFluid
 
     // Private Member Functions
 
-        //- Fastest speed the set-up can reach (walls, body force), m/s
-        scalar referenceSpeed() const;
-
         //- Print the set-up in SI and lattice units
         void printSetup() const;
 
@@ -188,6 +185,12 @@ public:
             const lbm::latticeDomain& domain() const { return *domain_; }
             const lbm::lbmSolver& solver() const { return *solver_; }
             lbm::lbmSolver& solver() { return *solver_; }
+
+            //- Fastest speed the set-up can reach (walls, body force), m/s
+            scalar referenceSpeed() const;
+
+            //- The collision model's name (TRT, BGK)
+            word collisionType() const;
 
             //- Force on a wall in the last step (N): momentum exchange,
             //  pressure relative to the reference density
