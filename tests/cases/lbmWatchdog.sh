@@ -84,9 +84,18 @@ size=$(stat -c %s "nan/$t/fluid/state")
 printf '\x00\x00\x00\x00\x00\x00\xf8\x7f%.0s' 1 2 3 4 5 6 7 8 | \
     dd of="nan/$t/fluid/state" bs=1 seek=$((size/2 / 8 * 8)) conv=notrunc 2> /dev/null
 setEntry nan/system/controlDict startFrom latestTime
+# With its checksum the block is refused as damaged
 if runCase nan
 then
     fail "a state with NaN was not refused"
+fi
+checkGrep nan/log.lbmDemFoam "Entry 'populations' is damaged" "NaN in a checksummed state refused as damaged"
+# Without checksums (as files written before them, which are read
+# unchecked) the density check refuses it
+perl -0pi -e 's/\) h[0-9a-f]{16};/);/g' "nan/$t/fluid/state"
+if runCase nan
+then
+    fail "a state with NaN and no checksum was not refused"
 fi
 checkGrep nan/log.lbmDemFoam "initial state has a non-positive, non-finite or out-of-range density at cell" \
     "NaN initial state refused"

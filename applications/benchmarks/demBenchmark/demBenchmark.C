@@ -10,9 +10,9 @@ Group
 
 Description
     Speed of the particle module against LIGGGHTS on the dense dry shear
-    box of ../shared/reference/peers.md: spheres D uniform in [0.8, 1] x
-    1e-4 m, rho 1165, Hooke kn 1000 N/m, kt = 2/7 kn, mu 0.5, e = 0.7 (for
-    the Dmax pair, as one mass-scaled gamma_n, which both codes use),
+    box of doc/references/peers.md: spheres D uniform in [0.8, 1] x 1e-4 m,
+    rho 1165, Hooke kn 1000 N/m, kt = 2/7 kn, mu 0.5, e = 0.7 (for the
+    Dmax pair, as one mass-scaled gamma_n, which both codes use),
     dt = t_c/50 of the stiffest pair, gammadot 3000 1/s, periodic x/y,
     plates in z, the top one sheared; a cubic box at phi = 0.55.
 
