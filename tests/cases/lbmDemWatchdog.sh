@@ -16,6 +16,7 @@ setEntry c/system/shearCellDict phi 0.58
 setEntry c/system/shearCellDict endStrain 0.15        # 319 lattice steps
 setEntry c/system/shearCellDict averageFrom 0
 addEntry c/system/shearCellDict writeVTK no
+addEntry c/system/shearCellDict stabilityCheck off     # (plates as soft as the spheres: refused otherwise)
 echo 'watchdog { snapshotInterval 50; }' >> c/constant/fluidProperties
 echo 'slavedFluid lagged;' >> c/constant/couplingProperties
 shearCellSetup -case c > c/log.shearCellSetup 2>&1 || fail "shearCellSetup failed"

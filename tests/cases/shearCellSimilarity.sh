@@ -6,7 +6,8 @@
 # gives the same relative viscosity within three combined standard errors
 # plus the largest systematic difference measured in doc/study.md (0.5 %);
 # the mapped point says so in its row and costs a third of the steps. A
-# point denser than the similarity's phiMax is not mapped.
+# point denser than the similarity's phiMax is not mapped; a dense point
+# with soft plates is refused.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -45,12 +46,23 @@ note "ok: eta_r direct $ed +- $sd ($nd steps), mapped $em +- $sm ($nm steps)"
 
 # Above phiMax (default 0.55) the point runs directly
 setEntry $d phi 0.58
+setEntry $d contact/wallKnFactor 4
 setEntry $d gammaDot 351
 foamDictionary $d -entry similarity -set "{ Re 0.3; }" > /dev/null
 (cd base && shearCellSetup > log.dense 2>&1) || fail "shearCellSetup at phi 0.58 failed: $(tail -5 base/log.dense)"
 checkGrep base/log.dense "similarity not applied: phi 0.58 is above its phiMax 0.55" "phi 0.58 not mapped"
 f=$(foamDictionary base/constant/shearCellValues -entry similarityFactor -value)
 checkRange "$f" 1 1 "similarity factor at phi 0.58"
+
+# Frictional phi 0.58 with plates as soft as the spheres is refused before
+# anything runs (measured to fail at strain 0.26-0.28), with the entry named
+setEntry $d contact/wallKnFactor 1
+if (cd base && shearCellSetup > log.softPlates 2>&1)
+then
+    fail "phi 0.58 with wallKnFactor 1 was accepted"
+fi
+checkGrep base/log.softPlates "plates only 1 times as stiff as the spheres" "soft plates at phi 0.58 refused"
+checkGrep base/log.softPlates "entry 'wallKnFactor'" "the refusal names the entry"
 
 echo "PASS"
 #------------------------------------------------------------------------------

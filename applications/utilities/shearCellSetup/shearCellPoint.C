@@ -220,6 +220,19 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
             << " watchdog at strain 0.3-2.7 (doc/stability.md); the run"
             << " stays restartable if it is" << endl;
     }
+    if (stabilityCheck && phi > 0.565 && phi <= maxStablePhi && wallKnFactor < 4)
+    {
+        OStringStream os;
+        os  << "phi " << phi << " with friction and plates only "
+            << wallKnFactor << " times as stiff as the spheres: measured at"
+            << " phi 0.58 (base group, 8 D_p box, tau 0.8), plates as soft"
+            << " as the spheres stopped the run at strain 0.26-0.28 (with and"
+            << " without lubrication), 4 times stiffer ran to strain 1.5"
+            << " (doc/stability.md)." << nl
+            << "    Use contact { wallKnFactor 4; } (the default), or"
+            << " 'stabilityCheck off;' to run it anyway";
+        inputChecks::fatal(dict.subDict("contact"), "wallKnFactor", os.str());
+    }
     if (!stabilityCheck || phi <= maxStablePhi)
     {
         return;
