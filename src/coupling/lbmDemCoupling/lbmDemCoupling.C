@@ -159,7 +159,7 @@ void Foam::lbmDemCoupling::checkCase() const
             << " unstable from Ma 0.03, at phi 0.3 from Ma 0.1 (TRT);"
             << " tau <= 1 is safer (doc/stability.md)" << endl;
     }
-    if (c.size() && fluid_.collisionType() == "BGK" && tau < 0.8)
+    if (c.size() && fluid_.collision().type() == "BGK" && tau < 0.8)
     {
         WarningInFunction
             << "BGK at tau " << tau << " with particles: in the shear cell"

@@ -20,7 +20,8 @@ Foam::coupling::lubricationForces::lubricationForces
     periodic_(periodic),
     walls_(walls),
     wallSum_(walls.size(), Zero),
-    n_(0)
+    n_(0),
+    wallStep_(walls.size(), Zero)
 {}
 
 
@@ -55,15 +56,15 @@ void Foam::coupling::lubricationForces::add
     vectorField& torque
 )
 {
-    List<vector> wallForce(walls_.size(), Zero);
+    wallStep_ = Zero;
     model_.addForces
     (
         cloud.x, cloud.radius, cloud.v, cloud.omega, L_, periodic_, walls_,
-        f, torque, wallForce
+        f, torque, wallStep_
     );
     forAll(wallSum_, wi)
     {
-        wallSum_[wi] += wallForce[wi];
+        wallSum_[wi] += wallStep_[wi];
     }
     ++n_;
 }

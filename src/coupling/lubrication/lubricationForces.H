@@ -49,6 +49,10 @@ class lubricationForces
         List<vector> wallSum_;
         label n_;
 
+        //- The forces on the walls of one step (kept: add() runs at every
+        //  DEM sub-step)
+        List<vector> wallStep_;
+
 
 public:
 

@@ -22,14 +22,6 @@ namespace Foam
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::word Foam::lbmFluid::collisionType() const
-{
-    return dict_.isDict("collision")
-        ? dict_.subDict("collision").get<word>("type")
-        : dict_.getOrDefault<word>("collision", "TRT");
-}
-
-
 Foam::scalar Foam::lbmFluid::referenceSpeed() const
 {
     scalar U = domain_->maxWallSpeed();

@@ -189,8 +189,11 @@ public:
             //- Fastest speed the set-up can reach (walls, body force), m/s
             scalar referenceSpeed() const;
 
-            //- The collision model's name (TRT, BGK)
-            word collisionType() const;
+            //- The collision model (its type(): TRT, BGK)
+            const lbm::collisionModel& collision() const
+            {
+                return *collision_;
+            }
 
             //- Force on a wall in the last step (N): momentum exchange,
             //  pressure relative to the reference density

@@ -480,10 +480,15 @@ void Foam::solverModuleList::startFromCompleteTime()
 {
     const scalar start =
         runTime_.controlDict().getOrDefault<scalar>("startTime", 0);
+    // (the start time's directory holds inputs, not a run's state)
+    auto afterStart = [&](const instant& t)
+    {
+        return t.value() > start*(1 + 1e-12) + VSMALL;
+    };
     auto complete = [&](const instant& t)
     {
         return
-            t.value() <= start*(1 + 1e-12) + VSMALL
+            !afterStart(t)
          || isFile(runTime_.path()/t.name()/"uniform"/"complete");
     };
 
@@ -491,7 +496,7 @@ void Foam::solverModuleList::startFromCompleteTime()
     const instant now(runTime_.value(), runTime_.timeName());
     if (complete(now))
     {
-        if (now.value() > start*(1 + 1e-12) + VSMALL)
+        if (afterStart(now))
         {
             // A restart: the time's index must be that of its uniform/time
             const label index = readTimeIndex(now);
@@ -514,8 +519,7 @@ void Foam::solverModuleList::startFromCompleteTime()
             runTime_.setTime
             (
                 times[i],
-                times[i].value() > start*(1 + 1e-12) + VSMALL
-              ? readTimeIndex(times[i]) : 0
+                afterStart(times[i]) ? readTimeIndex(times[i]) : 0
             );
             return;
         }
