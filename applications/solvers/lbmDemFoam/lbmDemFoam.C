@@ -22,6 +22,10 @@ Usage
       - \par -postProcess
         Re-run the function objects on written times (with -time,
         -latestTime, ...) from the saved module state; no mesh is needed.
+      - \par -parallel
+        Run in parallel (mpirun -np N lbmDemFoam -parallel): the box is
+        split as system/decomposeParDict says, with no decomposePar step;
+        each process writes its state to processor<N>/<time>/.
 
 \*---------------------------------------------------------------------------*/
 
@@ -39,7 +43,9 @@ int main(int argc, char *argv[])
     (
         "Runs the lattice-Boltzmann / DEM modules that the case selects"
     );
-    argList::noParallel();
+    // There is no decomposePar step: processor directories are written by
+    // the run, and the decomposition is checked by the modules
+    argList::noCheckProcessorDirectories();
     argList::addBoolOption
     (
         argList::postProcessOptionName,

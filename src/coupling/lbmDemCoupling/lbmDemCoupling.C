@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "lbmDemCoupling.H"
+#include "Pstream.H"
 #include "inputChecks.H"
 #include "IOmanip.H"
 #include "addToRunTimeSelectionTable.H"
@@ -350,11 +351,11 @@ void Foam::lbmDemCoupling::evolve()
     double t0 = now();
     if (!fixedParticles_)
     {
-        imprint_->imprint(c.x/dx, c.radius/dx, c.v*(dt/dx), c.omega*dt, true);
+        imprintParticles(true);
     }
     else if (!imprinted_)
     {
-        imprint_->imprint(c.x/dx, c.radius/dx, c.v*(dt/dx), c.omega*dt);
+        imprintParticles(false);
         imprinted_ = true;
     }
 
@@ -364,7 +365,7 @@ void Foam::lbmDemCoupling::evolve()
 
     // 3. Hydrodynamic force and torque (SI), lubrication
     double t2 = now();
-    imprint_->forces(force_, torque_);
+    particleForces();
     force_ *= u.forceUnit();
     torque_ *= u.forceUnit()*dx;
 
@@ -391,7 +392,7 @@ void Foam::lbmDemCoupling::evolve()
     if (implicit)
     {
         scalarField volume, moment, addedMass, addedInertia;
-        imprint_->slavedFluid(volume, moment);
+        slavedFluid(volume, moment);
         slaved_.beforeParticles
         (
             c.id, c.v, c.omega, volume, moment, u.rho(), dx, dt,
@@ -426,6 +427,144 @@ void Foam::lbmDemCoupling::evolve()
     seconds_[2] += t3 - t2 + sweepForces;
     seconds_[3] += t4 - t3;
     ++reportSteps_;
+}
+
+
+void Foam::lbmDemCoupling::imprintParticles(const bool byPlanes)
+{
+    const lbm::latticeUnits& u = fluid_.units();
+    const scalar dx = u.dx();
+    const scalar dt = u.dt();
+    const dem::particleCloud& c = particles_.cloud();
+    const lbm::latticeDomain& d = fluid_.domain();
+    const labelVector& blocks = d.decomposition().blocks();
+
+    if (!d.decomposition().decomposed())
+    {
+        imprint_->imprint
+        (
+            c.x/dx, c.radius/dx, c.v*(dt/dx), c.omega*dt, byPlanes
+        );
+        return;
+    }
+
+    // Images one box length either way across a split periodic direction
+    // (positions are kept in the box); a sphere reaches the block if its
+    // cells floor(x -+ R) do in every split direction
+    const vector o(d.offset());
+    const vector ln(d.localN());
+    int shifts[3][2];
+    for (direction k = 0; k < 3; ++k)
+    {
+        const bool images = d.periodic()[k] && blocks[k] > 1;
+        shifts[k][0] = images ? -1 : 0;
+        shifts[k][1] = images ? 1 : 0;
+    }
+
+    DynamicList<label> which(c.size());
+    DynamicList<vector> x(c.size());
+    DynamicList<scalar> R(c.size());
+    forAll(c.x, p)
+    {
+        const vector xc(c.x[p]/dx - o);
+        const scalar r = c.radius[p]/dx;
+        for (int i = shifts[0][0]; i <= shifts[0][1]; ++i)
+        for (int j = shifts[1][0]; j <= shifts[1][1]; ++j)
+        for (int k = shifts[2][0]; k <= shifts[2][1]; ++k)
+        {
+            const vector xi
+            (
+                xc + cmptMultiply(vector(i, j, k), vector(d.n()))
+            );
+            bool reaches = true;
+            for (direction m = 0; m < 3; ++m)
+            {
+                reaches = reaches &&
+                (
+                    blocks[m] == 1
+                 || (
+                        std::floor(xi[m] + r) >= 0
+                     && std::floor(xi[m] - r) <= ln[m] - 1
+                    )
+                );
+            }
+            if (reaches)
+            {
+                which.append(p);
+                x.append(xi);
+                R.append(r);
+            }
+        }
+    }
+
+    blockParticle_.transfer(which);
+    blockX_.transfer(x);
+    blockR_.transfer(R);
+    blockV_.setSize(blockParticle_.size());
+    blockOmega_.setSize(blockParticle_.size());
+    forAll(blockParticle_, k)
+    {
+        blockV_[k] = c.v[blockParticle_[k]]*(dt/dx);
+        blockOmega_[k] = c.omega[blockParticle_[k]]*dt;
+    }
+    imprint_->imprint(blockX_, blockR_, blockV_, blockOmega_, byPlanes);
+}
+
+
+void Foam::lbmDemCoupling::particleForces()
+{
+    if (!fluid_.domain().decomposition().decomposed())
+    {
+        imprint_->forces(force_, torque_);
+        return;
+    }
+
+    vectorField f, t;
+    imprint_->forces(f, t);
+
+    // Force then torque of every particle, summed over the processes in
+    // one gather and scatter
+    const label n = particles_.cloud().size();
+    List<vector> sums(2*n, Zero);
+    forAll(blockParticle_, k)
+    {
+        sums[blockParticle_[k]] += f[k];
+        sums[n + blockParticle_[k]] += t[k];
+    }
+    Pstream::listCombineGather(sums, plusEqOp<vector>());
+    Pstream::listCombineScatter(sums);
+
+    force_ = SubList<vector>(sums, n, 0);
+    torque_ = SubList<vector>(sums, n, n);
+}
+
+
+void Foam::lbmDemCoupling::slavedFluid
+(
+    scalarField& volume,
+    scalarField& moment
+) const
+{
+    if (!fluid_.domain().decomposition().decomposed())
+    {
+        imprint_->slavedFluid(volume, moment);
+        return;
+    }
+
+    scalarField v, m;
+    imprint_->slavedFluid(v, m);
+    const label n = particles_.cloud().size();
+    List<scalar> sums(2*n, scalar(0));
+    forAll(blockParticle_, k)
+    {
+        sums[blockParticle_[k]] += v[k];
+        sums[n + blockParticle_[k]] += m[k];
+    }
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+
+    volume = SubList<scalar>(sums, n, 0);
+    moment = SubList<scalar>(sums, n, n);
 }
 
 
@@ -496,8 +635,9 @@ void Foam::lbmDemCoupling::report(Ostream& os) const
     const scalar total = perStep[0] + perStep[1] + perStep[2] + perStep[3];
     const lbm::latticeDomain& d = fluid_.domain();
 
-    os  << "covered cells " << imprint_->nCovered()
-        << ", solid fraction " << imprint_->solidVolume()/d.nCells();
+    os  << "covered cells " << returnReduce(imprint_->nCovered(), sumOp<label>())
+        << ", solid fraction "
+        << returnReduce(imprint_->solidVolume(), sumOp<scalar>())/d.nCells();
     if (total > 0)
     {
         const char* parts[4] = {"imprint", "fluid", "forces", "particles"};

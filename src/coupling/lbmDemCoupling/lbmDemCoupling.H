@@ -29,6 +29,12 @@ Description
     fluid's moving bounce-back walls and the particles' plates are the same
     walls by construction.
 
+    In a parallel run every process holds all particles and steps the
+    same DEM (the particles are not decomposed): it imprints the spheres,
+    and their periodic images, that reach its block of the lattice, and
+    the force and torque on each sphere are summed over the processes
+    before the DEM step, so that every process has the same particles.
+
     Refused before the first step: particles smaller than
     minCellsPerDiameter cells (default 4: the partially saturated cells drag
     error grows quickly below), a relaxation time above 1.5 (the hydrodynamic
@@ -146,6 +152,14 @@ class lbmDemCoupling
         //- Lubrication force on each fluid wall in the last step (N)
         List<vector> lubricationWallForce_;
 
+        //- In a decomposed lattice: the spheres that reach this
+        //  process's block (cell units from its first cell; periodic
+        //  images across split directions are spheres of their own) and
+        //  the particle of each
+        labelList blockParticle_;
+        vectorField blockX_, blockV_, blockOmega_;
+        scalarField blockR_;
+
         //- Timing since the last report (s): imprint, fluid, forces, DEM
         mutable scalar seconds_[4];
         mutable label reportSteps_;
@@ -167,6 +181,17 @@ class lbmDemCoupling
 
         //- The settings, for the log
         void printSummary(const word& weightingName) const;
+
+        //- Imprint the particles of time t, each where it reaches this
+        //  process's block
+        void imprintParticles(const bool byPlanes);
+
+        //- The hydrodynamic force and torque (lattice units) of the
+        //  last step on each particle, summed over the blocks it reaches
+        void particleForces();
+
+        //- The fluid slaved to each particle, summed over its blocks
+        void slavedFluid(scalarField& volume, scalarField& moment) const;
 
         //- The walls as the lubrication model takes them
         List<coupling::lubricationModel::wall> lubricationWalls() const;

@@ -20,6 +20,22 @@ void Foam::coupling::particleImprint::sumPlaneStatistics()
 }
 
 
+Foam::FixedList<bool, 3> Foam::coupling::particleImprint::wrapped
+(
+    const lbm::latticeDomain& domain
+)
+{
+    // A direction split among processes does not wrap within a block: the
+    // coupling hands the imprint each sphere's periodic images instead
+    FixedList<bool, 3> w(domain.periodic());
+    for (direction d = 0; d < 3; ++d)
+    {
+        w[d] = w[d] && domain.decomposition().blocks()[d] == 1;
+    }
+    return w;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::coupling::particleImprint::particleImprint
@@ -30,8 +46,8 @@ Foam::coupling::particleImprint::particleImprint
     const scalar tau
 )
 :
-    cover_(solver.grid(), solver.domain().periodic(), fraction),
-    fields_(solver.grid(), solver.domain().periodic()[0], w, tau),
+    cover_(solver.grid(), wrapped(solver.domain()), fraction),
+    fields_(solver.grid(), wrapped(solver.domain())[0], w, tau),
     byPlanes_(false),
     nCovered_(0),
     solidVolume_(0)

@@ -79,6 +79,10 @@ protected:
 
     // Protected Member Functions
 
+        //- The directions in which the spheres' cells wrap within this
+        //  process's block: the periodic ones that are not decomposed
+        static FixedList<bool, 3> wrapped(const lbm::latticeDomain& domain);
+
         //- nCovered_ and solidVolume_ from the planes', in plane order
         void sumPlaneStatistics();
 

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demParticles.H"
+#include "Pstream.H"
 #include "particleFile.H"
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
@@ -79,6 +80,11 @@ Foam::demParticles::demParticles
     totalSteps_(0)
 {
     Info<< "Particles (DEM) from " << dict_.objectPath() << nl;
+    if (Pstream::parRun())
+    {
+        Info<< "    parallel run: every process holds and steps all "
+            << "particles (the particles are not decomposed)" << nl;
+    }
 
     restarted_ = readState();
     if (restarted_)
@@ -88,7 +94,17 @@ Foam::demParticles::demParticles
     }
     else
     {
-        const fileName path(runTime_.timePath()/name/"initial");
+        refuseOtherRunsStates("state");
+
+        // The start-time input is the case's, also in a parallel run
+        const fileName path
+        (
+            (
+                Pstream::parRun()
+              ? runTime_.globalPath()/runTime_.timeName()
+              : runTime_.timePath()
+            )/name/"initial"
+        );
         const dictionary fileDict
         (
             dem::particleFile::read(path, solver_.cloud())
@@ -125,13 +141,15 @@ Foam::demParticles::demParticles
             << overlapWarning_ << ")" << endl;
     }
 
-    if (writeVTK_)
+    // Every process has all particles: the master writes them, into the
+    // case's VTK/
+    if (writeVTK_ && Pstream::master())
     {
         vtk_.reset
         (
             new dem::particleVtkWriter
             (
-                runTime.path()/"VTK", name, runTime.value()
+                runTime.globalPath()/"VTK", name, runTime.value()
             )
         );
     }

@@ -23,6 +23,7 @@ SourceFiles
 #define latticeVtkWriter_H
 
 #include "vtkFileWriter.H"
+#include <array>
 
 namespace Foam
 {
@@ -40,15 +41,17 @@ class latticeVtkWriter
 public:
 
     //- Construct for a directory and base name; reads an existing series
-    //  file and keeps its entries before startTime (restarts)
+    //  file and keeps its entries before startTime (restarts). A parallel
+    //  run's series lists .pvti summaries (<name>.pvti.series)
     latticeVtkWriter
     (
         const std::string& dir,
         const std::string& name,
-        const double startTime
+        const double startTime,
+        const bool parallel = false
     )
     :
-        vtkFileWriter(dir, name, "vti", startTime)
+        vtkFileWriter(dir, name, parallel ? "pvti" : "vti", startTime)
     {}
 
     //- Write one time: the image of n[0] x n[1] x n[2] cells of size dx
@@ -61,6 +64,23 @@ public:
         const int n[3],
         const double dx,
         const std::vector<field>& fields
+    );
+
+    //- Write one time of a parallel run: this process's block of n cells
+    //  at cell offset o as piece <name>_<time>/<name>_<rank>.vti, and, on
+    //  rank 0, the summary <name>_<time>.pvti of the pieces of all
+    //  blocks (offsets and sizes listed by rank) that ParaView opens as
+    //  one image, entered in the series; returns the piece written
+    std::string writePiece
+    (
+        const std::string& timeName,
+        const double time,
+        const int n[3],
+        const int o[3],
+        const double dx,
+        const std::vector<field>& fields,
+        const int rank,
+        const std::vector<std::array<int, 6>>& blocks
     );
 };
 

@@ -7,16 +7,40 @@
 #include "inputChecks.H"
 #include "OStringStream.H"
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::lbm::latticeDomain::setBlock()
+{
+    const labelVector& b = decomposition_.blocks();
+    for (direction d = 0; d < 3; ++d)
+    {
+        if (b[d] > n_[d])
+        {
+            FatalErrorInFunction
+                << "The decomposition has " << b[d] << " blocks in "
+                << boxDomain::directionNames[d] << " for a lattice of "
+                << n_[d] << " cells: each block needs one cell at least."
+                << nl << "    Set n in system/"
+                << boxDecomposition::dictName << " to at most " << n_
+                << exit(FatalError);
+        }
+    }
+    decomposition_.cells(n_, offset_, localN_);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::lbm::latticeDomain::latticeDomain
 (
     const boxDomain& box,
-    const scalar dx
+    const scalar dx,
+    const boxDecomposition& decomposition
 )
 :
     box_(box),
-    n_(Zero)
+    n_(Zero),
+    decomposition_(decomposition)
 {
     const vector& L = box_.L();
     for (direction d = 0; d < 3; ++d)
@@ -35,6 +59,7 @@ Foam::lbm::latticeDomain::latticeDomain
         }
         n_[d] = nd;
     }
+    setBlock();
 }
 
 
@@ -42,12 +67,16 @@ Foam::lbm::latticeDomain::latticeDomain
 (
     const labelVector& n,
     const FixedList<bool, 3>& periodic,
-    const List<wall>& walls
+    const List<wall>& walls,
+    const boxDecomposition& decomposition
 )
 :
     box_(vector(n), periodic, walls),
-    n_(n)
-{}
+    n_(n),
+    decomposition_(decomposition)
+{
+    setBlock();
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -70,6 +99,14 @@ void Foam::lbm::latticeDomain::print(Ostream& os, const scalar dx) const
 {
     os  << "    lattice " << n_.x() << " x " << n_.y() << " x " << n_.z()
         << " = " << nCells() << " cells of dx = " << dx << " m" << nl;
+    if (decomposition_.decomposed())
+    {
+        const labelVector& b = decomposition_.blocks();
+        os  << "    split into " << b.x() << " x " << b.y() << " x " << b.z()
+            << " blocks (system/" << boxDecomposition::dictName << "),"
+            << " process 0 has " << localN_.x() << " x " << localN_.y()
+            << " x " << localN_.z() << " cells" << nl;
+    }
     box_.print(os);
 }
 

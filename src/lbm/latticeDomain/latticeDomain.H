@@ -21,6 +21,7 @@ SourceFiles
 #define latticeDomain_H
 
 #include "boxDomain.H"
+#include "boxDecomposition.H"
 #include "labelVector.H"
 
 namespace Foam
@@ -49,6 +50,19 @@ private:
         //- Cells in each direction
         labelVector n_;
 
+        //- The split among processes, and this process's block: its
+        //  first cell and cells in each direction (the whole lattice in
+        //  a serial run)
+        boxDecomposition decomposition_;
+        labelVector offset_;
+        labelVector localN_;
+
+
+    // Private Member Functions
+
+        //- Set this process's block; refused if a block has no cells
+        void setBlock();
+
 
 public:
 
@@ -56,14 +70,20 @@ public:
 
         //- The box on cells of dx (m); refused unless L is a whole number
         //  of cells
-        latticeDomain(const boxDomain& box, const scalar dx);
+        latticeDomain
+        (
+            const boxDomain& box,
+            const scalar dx,
+            const boxDecomposition& decomposition = boxDecomposition()
+        );
 
         //- From cell counts (benchmarks, tests): the box in cell units
         latticeDomain
         (
             const labelVector& n,
             const FixedList<bool, 3>& periodic,
-            const List<wall>& walls
+            const List<wall>& walls,
+            const boxDecomposition& decomposition = boxDecomposition()
         );
 
 
@@ -74,10 +94,25 @@ public:
         const FixedList<bool, 3>& periodic() const { return box_.periodic(); }
         const List<wall>& walls() const { return box_.walls(); }
 
-        //- Interior cell count
+        //- Interior cell count (whole lattice)
         scalar nCells() const
         {
             return scalar(n_.x())*n_.y()*n_.z();
+        }
+
+        const boxDecomposition& decomposition() const
+        {
+            return decomposition_;
+        }
+
+        //- This process's block: first cell and cells in each direction
+        const labelVector& offset() const { return offset_; }
+        const labelVector& localN() const { return localN_; }
+
+        //- This process's cell count
+        label nLocalCells() const
+        {
+            return localN_.x()*localN_.y()*localN_.z();
         }
 
         //- Wall index of a face (-1: periodic)

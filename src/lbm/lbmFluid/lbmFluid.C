@@ -8,6 +8,7 @@
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
 #include "IOmanip.H"
+#include "Pstream.H"
 #include <chrono>
 #include <cmath>
 
@@ -80,6 +81,32 @@ bool Foam::lbmFluid::stateIsGood(labelVector& badCell) const
         1 - maxDensityDeviation_,
         1 + maxDensityDeviation_
     );
+    if (badCell.x() >= 0)
+    {
+        badCell += domain_->offset();
+    }
+    if (domain_->decomposition().decomposed())
+    {
+        // The first bad cell of the whole lattice, on every process
+        const labelVector& n = domain_->n();
+        scalar key =
+            badCell.x() < 0
+          ? VGREAT
+          : badCell.x() + n.x()*(badCell.y() + scalar(n.y())*badCell.z());
+        reduce(key, minOp<scalar>());
+        if (key == VGREAT)
+        {
+            badCell = labelVector(-1, -1, -1);
+        }
+        else
+        {
+            const label k = label(key);
+            badCell = labelVector
+            (
+                k % n.x(), (k/n.x()) % n.y(), k/(n.x()*n.y())
+            );
+        }
+    }
     return badCell.x() < 0;
 }
 
@@ -151,15 +178,17 @@ void Foam::lbmFluid::initialiseCouette()
     const vector U0 = domain_->walls()[domain_->faceWall(2*dir)].U;
     const vector U1 = domain_->walls()[domain_->faceWall(2*dir + 1)].U;
     const labelVector& n = domain_->n();
-    vectorField u(domain_->nCells());
+    const labelVector& ln = domain_->localN();
+    const label o = domain_->offset()[dir];
+    vectorField u(domain_->nLocalCells());
     label c = 0;
-    for (label z = 0; z < n.z(); ++z)
+    for (label z = 0; z < ln.z(); ++z)
     {
-        for (label y = 0; y < n.y(); ++y)
+        for (label y = 0; y < ln.y(); ++y)
         {
-            for (label x = 0; x < n.x(); ++x)
+            for (label x = 0; x < ln.x(); ++x)
             {
-                const label k = (dir == 0 ? x : dir == 1 ? y : z);
+                const label k = o + (dir == 0 ? x : dir == 1 ? y : z);
                 const scalar s = (k + 0.5)/n[dir];
                 u[c++] = units_->toLatticeVelocity((1 - s)*U0 + s*U1);
             }
@@ -198,7 +227,11 @@ Foam::lbmFluid::lbmFluid
 
     domain_.reset
     (
-        new lbm::latticeDomain(boxDomain::read(runTime, &dict_), dx)
+        new lbm::latticeDomain
+        (
+            boxDomain::read(runTime, &dict_), dx,
+            boxDecomposition::read(runTime)
+        )
     );
     units_.reset(new lbm::latticeUnits(dict_, domain_->maxWallSpeed()));
 
@@ -261,6 +294,8 @@ Foam::lbmFluid::lbmFluid
 
     if (!readState())
     {
+        refuseOtherRunsStates("state");
+
         const word flow = inputChecks::getChoice
         (
             dict_, "initialFlow", {"uniform", "couette"}, "uniform"
@@ -295,11 +330,13 @@ Foam::lbmFluid::lbmFluid
 
     if (writeVTK_)
     {
+        // One VTK/ for the case: a parallel run's pieces go into the root
         vtk_.reset
         (
             new lbm::latticeVtkWriter
             (
-                runTime.path()/"VTK", name, runTime.value()
+                runTime.globalPath()/"VTK", name, runTime.value(),
+                domain_->decomposition().decomposed()
             )
         );
     }
@@ -424,19 +461,40 @@ bool Foam::lbmFluid::writeState() const
         vectorField U;
         fields(rho, U);
 
-        const labelVector& n = domain_->n();
-        const int cells[3] = {int(n.x()), int(n.y()), int(n.z())};
-        vtk_->write
-        (
-            runTime_.timeName(),
-            runTime_.value(),
-            cells,
-            units_->dx(),
+        const std::vector<lbm::latticeVtkWriter::field> vtkFields
+        {
+            {"rho", 1, rho.cdata()},
+            {"U", 3, reinterpret_cast<const double*>(U.cdata())}
+        };
+        const boxDecomposition& dec = domain_->decomposition();
+        if (dec.decomposed())
+        {
+            std::vector<std::array<int, 6>> blocks(dec.nBlocks());
+            for (label r = 0; r < dec.nBlocks(); ++r)
             {
-                {"rho", 1, rho.cdata()},
-                {"U", 3, reinterpret_cast<const double*>(U.cdata())}
+                labelVector o, ln;
+                dec.cells(domain_->n(), o, ln, r);
+                blocks[r] =
+                    {int(o.x()), int(o.y()), int(o.z()),
+                     int(ln.x()), int(ln.y()), int(ln.z())};
             }
-        );
+            const std::array<int, 6>& b = blocks[dec.rank()];
+            vtk_->writePiece
+            (
+                runTime_.timeName(), runTime_.value(), b.data() + 3,
+                b.data(), units_->dx(), vtkFields, dec.rank(), blocks
+            );
+        }
+        else
+        {
+            const labelVector& n = domain_->n();
+            const int cells[3] = {int(n.x()), int(n.y()), int(n.z())};
+            vtk_->write
+            (
+                runTime_.timeName(), runTime_.value(), cells, units_->dx(),
+                vtkFields
+            );
+        }
     }
 
     return true;

@@ -31,7 +31,8 @@ namespace Foam
 namespace binaryState
 {
 
-inline void expectKey(Istream& is, const char* key)
+//- The next word is key, or refuse (with what the file then is, if known)
+inline void expectKey(Istream& is, const char* key, const char* hint = "")
 {
     word k;
     is >> k;
@@ -39,7 +40,7 @@ inline void expectKey(Istream& is, const char* key)
     {
         FatalIOErrorInFunction(is)
             << "Expected entry '" << key << "', found '" << k << "'"
-            << exit(FatalIOError);
+            << (*hint ? ": " : "") << hint << exit(FatalIOError);
     }
 }
 
@@ -56,9 +57,9 @@ inline void endStatement(Istream& is)
 
 
 template<class T>
-T readEntry(Istream& is, const char* key)
+T readEntry(Istream& is, const char* key, const char* hint = "")
 {
-    expectKey(is, key);
+    expectKey(is, key, hint);
     T value;
     is >> value;
     endStatement(is);

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solverModule.H"
+#include "Pstream.H"
 #include "solverModuleList.H"
 #include "inputChecks.H"
 #include "OFstream.H"
@@ -96,6 +97,48 @@ Foam::autoPtr<Foam::solverModule> Foam::solverModule::New
 Foam::fileName Foam::solverModule::statePath(const word& file) const
 {
     return runTime_.timePath()/name()/file;
+}
+
+
+void Foam::solverModule::refuseOtherRunsStates(const word& file) const
+{
+    // The other kind of run's states: the root case's time directories
+    // for a parallel run, processor0's for a serial one
+    const bool parallel = Pstream::parRun();
+    const fileName other
+    (
+        parallel ? runTime_.globalPath() : runTime_.path()/"processor0"
+    );
+    if (!isDir(other))
+    {
+        return;
+    }
+
+    for (const instant& t : TimePaths::findTimes(other, runTime_.constant()))
+    {
+        const fileName state(other/t.name()/name()/file);
+        if (t.value() < runTime_.value() || !isFile(state))
+        {
+            continue;
+        }
+        FatalErrorInFunction
+            << "The case holds a " << (parallel ? "serial" : "parallel")
+            << " run's state " << state << ", and this "
+            << (parallel ? "parallel" : "serial") << " run starts from the"
+            << " start time " << runTime_.timeName() << " without it." << nl
+            << "    Each kind of run continues its own states only ("
+            << "there is no utility that converts them): "
+            << (
+                   parallel
+                 ? "continue this state with a serial run (lbmDemFoam),"
+                   " or remove the root case's time directories after the"
+                   " start time to start over in parallel"
+                 : "continue it in parallel (mpirun -np N lbmDemFoam"
+                   " -parallel, N as in system/decomposeParDict), or remove"
+                   " the processor* directories to start over serially"
+               )
+            << exit(FatalError);
+    }
 }
 
 

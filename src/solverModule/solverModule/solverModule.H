@@ -103,6 +103,13 @@ protected:
         //- Path of a state file of the current time: <time>/<name>/<file>
         fileName statePath(const word& file) const;
 
+        //- For a module that starts without a state of its own: refuse if
+        //  the case holds, from the start time on, the state file of a run
+        //  of the other kind (serial states in the root case for a
+        //  parallel run, processor*/ states for a serial one), which would
+        //  otherwise be silently left behind
+        void refuseOtherRunsStates(const word& file) const;
+
         //- Write the state file <file> of the current time in binary, with
         //  a FoamFile header of class className: into <file>.tmp, checked,
         //  then renamed, so that an interrupted write never replaces a good

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "solverModuleList.H"
+#include "Pstream.H"
 #include "OFstream.H"
 #include "IFstream.H"
 #include "argList.H"
@@ -420,7 +421,14 @@ void Foam::solverModuleList::stopAtLastGoodState(const string& message)
 
 void Foam::solverModuleList::write()
 {
-    if (interrupted())
+    // In a parallel run every process stops at the same step (mpirun
+    // passes the signal on to each, not at the same instant)
+    bool stop = interrupted();
+    if (Pstream::parRun())
+    {
+        reduce(stop, orOp<bool>());
+    }
+    if (stop)
     {
         runTime_.writeAndEnd();
     }

@@ -84,6 +84,10 @@ protected:
         const long n
     );
 
+    //- Add the time as field data TimeValue (read by ParaView)
+    template<class DataSet>
+    static void addTimeValue(DataSet* data, const double time);
+
     //- Write the data set of one time with an XML writer of type Writer
     //  (TimeValue added, appended raw data), enter it in the series;
     //  returns the path written, empty on failure

@@ -46,6 +46,17 @@ void Foam::vtkFileWriter::addFields
 }
 
 
+template<class DataSet>
+void Foam::vtkFileWriter::addTimeValue(DataSet* data, const double time)
+{
+    auto timeValue = vtkSmartPointer<vtkDoubleArray>::New();
+    timeValue->SetName("TimeValue");
+    timeValue->SetNumberOfTuples(1);
+    timeValue->SetValue(0, time);
+    data->GetFieldData()->AddArray(timeValue);
+}
+
+
 template<class Writer, class DataSet>
 std::string Foam::vtkFileWriter::writeTime
 (
@@ -57,11 +68,7 @@ std::string Foam::vtkFileWriter::writeTime
     ::mkdir(dir_.c_str(), 0755);
     const std::string fileName = name_ + "_" + timeName + "." + ext_;
 
-    auto timeValue = vtkSmartPointer<vtkDoubleArray>::New();
-    timeValue->SetName("TimeValue");
-    timeValue->SetNumberOfTuples(1);
-    timeValue->SetValue(0, time);
-    data->GetFieldData()->AddArray(timeValue);
+    addTimeValue(data, time);
 
     auto writer = vtkSmartPointer<Writer>::New();
     writer->SetFileName((dir_ + "/" + fileName).c_str());

@@ -2,7 +2,8 @@
   lbmDemFoam: test tool
 -------------------------------------------------------------------------------
 Description
-    Reads a VTK XML image-data file (.vti) with VTK's own reader and prints
+    Reads a VTK XML image-data file (.vti), or a parallel run's summary of
+    pieces (.pvti) as one image, with VTK's own reader and prints
     its dimensions, spacing, time value and one cell array as text, one
     cell per line (x fastest):
     \verbatim
@@ -13,12 +14,14 @@ Description
     \endverbatim
 
 Usage
-    readVtkImage <file.vti> <array name>
+    readVtkImage <file.vti|file.pvti> <array name>
 
 \*---------------------------------------------------------------------------*/
 
 #include <vtkSmartPointer.h>
 #include <vtkXMLImageDataReader.h>
+#include <vtkXMLPImageDataReader.h>
+#include <string>
 #include <vtkImageData.h>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
@@ -33,7 +36,15 @@ int main(int argc, char** argv)
         return 2;
     }
 
-    auto reader = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    const std::string file(argv[1]);
+    const bool pieces =
+        file.size() > 5 && file.compare(file.size() - 5, 5, ".pvti") == 0;
+    auto serial = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    auto parallel = vtkSmartPointer<vtkXMLPImageDataReader>::New();
+    vtkXMLReader* reader =
+        pieces
+      ? static_cast<vtkXMLReader*>(parallel.Get())
+      : static_cast<vtkXMLReader*>(serial.Get());
     if (!reader->CanReadFile(argv[1]))
     {
         std::fprintf(stderr, "Cannot read %s as VTK image data\n", argv[1]);
@@ -41,7 +52,8 @@ int main(int argc, char** argv)
     }
     reader->SetFileName(argv[1]);
     reader->Update();
-    vtkImageData* image = reader->GetOutput();
+    vtkImageData* image =
+        pieces ? parallel->GetOutput() : serial->GetOutput();
 
     int dims[3];
     image->GetDimensions(dims);

@@ -71,6 +71,7 @@ Foam::vector Foam::functionObjects::hydrodynamicForces::superficialVelocity
     {
         sum += (1 - gamma[cell])*U[cell];
     }
+    reduce(sum, sumOp<vector>());
     return sum/f.domain().nCells();
 }
 

@@ -78,6 +78,7 @@ bool Foam::functionObjects::momentumBalance::write()
     {
         fluid_ += rho[i]*U[i];
     }
+    reduce(fluid_, sumOp<vector>());
     fluid_ *= dV;
 
     const dem::particleCloud& cloud = c.particles().cloud();

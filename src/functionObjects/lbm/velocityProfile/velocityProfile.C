@@ -64,13 +64,14 @@ void Foam::functionObjects::velocityProfile::profile
 ) const
 {
     const lbmFluid& f = module();
-    const labelVector& n = f.domain().n();
+    const labelVector& n = f.domain().localN();
+    const labelVector& o = f.domain().offset();
 
     scalarField rhoCells;
     vectorField UCells;
     f.fields(rhoCells, UCells);
 
-    const label nh = n[dir_];
+    const label nh = f.domain().n()[dir_];
     h.setSize(nh);
     U.setSize(nh, Zero);
     rho.setSize(nh, 0);
@@ -82,13 +83,17 @@ void Foam::functionObjects::velocityProfile::profile
         {
             for (label x = 0; x < n.x(); ++x)
             {
-                const label k = (dir_ == 0 ? x : dir_ == 1 ? y : z);
+                const label k = o[dir_] + (dir_ == 0 ? x : dir_ == 1 ? y : z);
                 U[k] += UCells[c];
                 rho[k] += rhoCells[c];
                 ++c;
             }
         }
     }
+
+    // Plane sums over the processes' blocks
+    Pstream::listCombineGather(U, plusEqOp<vector>());
+    Pstream::listCombineGather(rho, plusEqOp<scalar>());
 
     const scalar perPlane = f.domain().nCells()/nh;
     forAll(h, k)
@@ -112,6 +117,10 @@ bool Foam::functionObjects::velocityProfile::write()
     vectorField U;
     profile(h, U, rho);
 
+    if (!Pstream::master())
+    {
+        return true;
+    }
     const fileName dir(baseFileDir()/name()/time_.timeName());
     mkDir(dir);
     OFstream os(dir/(name() + ".dat"));

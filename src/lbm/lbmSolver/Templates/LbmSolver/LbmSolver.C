@@ -6,6 +6,8 @@
 #include "LbmSolver.H"
 #include "error.H"
 #include "binaryState.H"
+#include "Pstream.H"
+#include "PstreamBuffers.H"
 #include <cmath>
 #include <type_traits>
 #include <algorithm>
@@ -15,7 +17,7 @@
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::setGrid()
 {
-    const labelVector& n = domain_.n();
+    const labelVector& n = domain_.localN();
 
     // Align the start of every row to 64 bytes
     constexpr std::ptrdiff_t align = 64/sizeof(Real);
@@ -35,7 +37,7 @@ void Foam::lbm::LbmSolver<L, Real>::setGrid()
 template<class L, class Real>
 bool Foam::lbm::LbmSolver<L, Real>::inBox(const int c[3]) const
 {
-    const labelVector& n = domain_.n();
+    const labelVector& n = domain_.localN();
     return
         c[0] >= 0 && c[0] < n.x()
      && c[1] >= 0 && c[1] < n.y()
@@ -51,19 +53,20 @@ Foam::label Foam::lbm::LbmSolver<L, Real>::ghostImage
 ) const
 {
     const labelVector& n = domain_.n();
+    const labelVector& o = domain_.offset();
     const FixedList<bool, 3>& periodic = domain_.periodic();
 
     label face = -1;
     for (int d = 0; d < 3; ++d)
     {
-        img[d] = g[d];
-        if (g[d] >= 0 && g[d] < n[d])
+        img[d] = g[d] + o[d];
+        if (img[d] >= 0 && img[d] < n[d])
         {
             continue;
         }
         if (periodic[d])
         {
-            img[d] = (g[d] + n[d]) % n[d];
+            img[d] = (img[d] + n[d]) % n[d];
         }
         else if (face < 0)
         {
@@ -107,13 +110,24 @@ void Foam::lbm::LbmSolver<L, Real>::addGhostLinks
 (
     const int g[3],
     std::vector<periodicLink>& periodicLinks,
-    List<std::vector<wallRun>>& wallLinks
+    List<std::vector<wallRun>>& wallLinks,
+    List<std::vector<std::ptrdiff_t>>& haloGhosts,
+    List<std::vector<label>>& haloImages
 ) const
 {
     int img[3];
     const label face = ghostImage(g, img);
     const std::ptrdiff_t bs = grid_.blockSize;
     const std::ptrdiff_t gIdx = grid_.index(g[0], g[1], g[2]);
+
+    const labelVector& o = domain_.offset();
+    const label owner =
+        face < 0
+      ? domain_.decomposition().ownerOfCell
+        (
+            domain_.n(), labelVector(img[0], img[1], img[2])
+        )
+      : -1;
 
     for (int i = 1; i < L::Q; ++i)
     {
@@ -126,14 +140,22 @@ void Foam::lbm::LbmSolver<L, Real>::addGhostLinks
             continue;
         }
 
-        if (face < 0)
+        const int io = opposite(i);
+        if (face < 0 && owner == domain_.decomposition().rank())
         {
-            const int io = opposite(i);
             periodicLinks.push_back
             ({
                 io*bs + gIdx,
-                io*bs + grid_.index(img[0], img[1], img[2])
+                io*bs + grid_.index(img[0] - o[0], img[1] - o[1], img[2] - o[2])
             });
+        }
+        else if (face < 0)
+        {
+            haloGhosts[owner].push_back(io*bs + gIdx);
+            haloImages[owner].push_back(img[0]);
+            haloImages[owner].push_back(img[1]);
+            haloImages[owner].push_back(img[2]);
+            haloImages[owner].push_back(io);
         }
         else
         {
@@ -231,11 +253,14 @@ Foam::lbm::LbmSolver<L, Real>::mergeWallLinks(std::vector<wallRun> links)
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::setLinks()
 {
-    const labelVector& n = domain_.n();
+    const labelVector& n = domain_.localN();
 
     // Single links of every ghost cell first, merged into runs below
     std::vector<periodicLink> periodicLinks;
     List<std::vector<wallRun>> wallLinks(domain_.walls().size());
+    const label nProcs = domain_.decomposition().nBlocks();
+    List<std::vector<std::ptrdiff_t>> haloGhosts(nProcs);
+    List<std::vector<label>> haloImages(nProcs);
 
     for (int z = -1; z <= n.z(); ++z)
     {
@@ -246,7 +271,10 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
                 const int g[3] = {x, y, z};
                 if (!inBox(g))
                 {
-                    addGhostLinks(g, periodicLinks, wallLinks);
+                    addGhostLinks
+                    (
+                        g, periodicLinks, wallLinks, haloGhosts, haloImages
+                    );
                 }
             }
         }
@@ -259,6 +287,184 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
     {
         wallRuns_[wi] = mergeWallLinks(std::move(wallLinks[wi]));
     }
+
+    if (domain_.decomposition().decomposed())
+    {
+        setHalos(haloGhosts, haloImages);
+    }
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::setHalos
+(
+    const List<std::vector<std::ptrdiff_t>>& haloGhosts,
+    const List<std::vector<label>>& haloImages
+)
+{
+    // Each process asks the owners of its ghosts' images for them (cell
+    // and population, in the order of its ghost slots); the owners answer
+    // with their slots in that order
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    forAll(haloImages, proc)
+    {
+        if (haloImages[proc].size())
+        {
+            const std::vector<label>& asked = haloImages[proc];
+            labelList l(label(asked.size()));
+            std::copy(asked.begin(), asked.end(), l.begin());
+            UOPstream os(proc, buffers);
+            os << l;
+        }
+    }
+    labelList receiveSizes;
+    buffers.finishedSends(receiveSizes);
+
+    const labelVector& o = domain_.offset();
+    const std::ptrdiff_t bs = grid_.blockSize;
+    halos_.clear();
+    forAll(haloImages, proc)
+    {
+        halo h;
+        h.proc = proc;
+        h.ghosts = haloGhosts[proc];
+        if (receiveSizes[proc] > 0)
+        {
+            UIPstream is(proc, buffers);
+            const labelList asked(is);
+            for (label k = 0; k < asked.size(); k += 4)
+            {
+                h.images.push_back
+                (
+                    asked[k + 3]*bs
+                  + grid_.index
+                    (
+                        asked[k] - o[0], asked[k + 1] - o[1], asked[k + 2] - o[2]
+                    )
+                );
+            }
+        }
+        if (h.ghosts.size() || h.images.size())
+        {
+            h.sendBuffer.resize(max(h.ghosts.size(), h.images.size()));
+            h.receiveBuffer.resize(h.sendBuffer.size());
+            halos_.push_back(std::move(h));
+        }
+    }
+}
+
+
+template<class L, class Real>
+template<bool Fill>
+Foam::label Foam::lbm::LbmSolver<L, Real>::startHalos()
+{
+    const label request = UPstream::nRequests();
+    const Real* __restrict__ f = f_.data();
+
+    for (halo& h : halos_)
+    {
+        // Fill: the images go to the neighbour's ghosts; fix: back
+        const std::vector<std::ptrdiff_t>& out = Fill ? h.images : h.ghosts;
+        const std::vector<std::ptrdiff_t>& in = Fill ? h.ghosts : h.images;
+
+        if (in.size())
+        {
+            UIPstream::read
+            (
+                Pstream::commsTypes::nonBlocking, h.proc,
+                reinterpret_cast<char*>(h.receiveBuffer.data()),
+                in.size()*sizeof(Real)
+            );
+        }
+        if (out.size())
+        {
+            Real* __restrict__ b = h.sendBuffer.data();
+            const std::ptrdiff_t* __restrict__ slot = out.data();
+            const std::ptrdiff_t n = out.size();
+            for (std::ptrdiff_t j = 0; j < n; ++j)
+            {
+                b[j] = f[slot[j]];
+            }
+            UOPstream::write
+            (
+                Pstream::commsTypes::nonBlocking, h.proc,
+                reinterpret_cast<const char*>(h.sendBuffer.data()),
+                out.size()*sizeof(Real)
+            );
+        }
+    }
+    return request;
+}
+
+
+template<class L, class Real>
+template<bool Fill>
+void Foam::lbm::LbmSolver<L, Real>::finishHalos(const label request)
+{
+    if (halos_.empty())
+    {
+        return;
+    }
+    UPstream::waitRequests(request);
+
+    Real* __restrict__ f = f_.data();
+    for (const halo& h : halos_)
+    {
+        const std::vector<std::ptrdiff_t>& in = Fill ? h.ghosts : h.images;
+        const Real* __restrict__ b = h.receiveBuffer.data();
+        const std::ptrdiff_t* __restrict__ slot = in.data();
+        const std::ptrdiff_t n = in.size();
+        for (std::ptrdiff_t j = 0; j < n; ++j)
+        {
+            f[slot[j]] = b[j];
+        }
+    }
+}
+
+
+template<class L, class Real>
+void Foam::lbm::LbmSolver<L, Real>::reduceOverProcesses(const bool measured)
+{
+    if (!domain_.decomposition().decomposed())
+    {
+        return;
+    }
+
+    // One gather and scatter: the wall forces, then the watched sums and
+    // extremes (minimum as a maximum of its negative)
+    const label nw = wallForces_.size();
+    List<scalar> sums(3*nw + 1, scalar(0));
+    forAll(wallForces_, wi)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            sums[3*wi + d] = wallForces_[wi][d];
+        }
+    }
+    if (measured)
+    {
+        sums[3*nw] = stats_.mass;
+    }
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    forAll(wallForces_, wi)
+    {
+        wallForces_[wi] = vector(sums[3*wi], sums[3*wi + 1], sums[3*wi + 2]);
+    }
+
+    if (measured)
+    {
+        stats_.mass = sums[3*nw];
+        List<scalar> extremes(3);
+        extremes[0] = -stats_.rhoMin;
+        extremes[1] = stats_.rhoMax;
+        extremes[2] = stats_.u2Max;
+        Pstream::listCombineGather(extremes, maxEqOp<scalar>());
+        Pstream::listCombineScatter(extremes);
+        stats_.rhoMin = -extremes[0];
+        stats_.rhoMax = extremes[1];
+        stats_.u2Max = extremes[2];
+    }
 }
 
 
@@ -267,6 +473,9 @@ template<bool Fill>
 void Foam::lbm::LbmSolver<L, Real>::boundaries()
 {
     Real* __restrict__ f = f_.data();
+
+    // The halos travel while the local periodic copies run
+    const label request = startHalos<Fill>();
 
     const std::ptrdiff_t nPeriodic = periodicRuns_.size();
     const periodicRun* pr = periodicRuns_.data();
@@ -303,6 +512,8 @@ void Foam::lbm::LbmSolver<L, Real>::boundaries()
             }
         }
     }
+
+    finishHalos<Fill>(request);
 
     forAll(wallRuns_, wi)
     {
@@ -447,7 +658,7 @@ void Foam::lbm::LbmSolver<L, Real>::initialise
     const vector& u
 )
 {
-    const label n = domain_.nCells();
+    const label n = domain_.nLocalCells();
     initialise(scalarField(n, rho), vectorField(n, u));
 }
 
@@ -510,7 +721,7 @@ void Foam::lbm::LbmSolver<L, Real>::moments
     vectorField& u
 ) const
 {
-    const label n = domain_.nCells();
+    const label n = domain_.nLocalCells();
     rho.setSize(n);
     u.setSize(n);
 
@@ -601,6 +812,7 @@ template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::step()
 {
     const bool forced = magSqr(force_) > 0;
+    const bool measured = (nSteps_ % statsInterval_ == 0);
 
     if (nSteps_ % 2 == 0)
     {
@@ -612,6 +824,7 @@ void Foam::lbm::LbmSolver<L, Real>::step()
         forced ? kernel<true, true>() : kernel<true, false>();
         boundaries<false>();
     }
+    reduceOverProcesses(measured);
     ++nSteps_;
 }
 
@@ -656,6 +869,11 @@ void Foam::lbm::LbmSolver<L, Real>::write(Ostream& os) const
     os.writeEntry("lattice", word(L::name));
     os.writeEntry("precision", precision());
     os.writeEntry("cells", domain_.n());
+    if (domain_.decomposition().decomposed())
+    {
+        os.writeEntry("blocks", domain_.decomposition().blocks());
+        os.writeEntry("offset", domain_.offset());
+    }
     os.writeEntry("nSteps", nSteps_);
     os.writeEntry("wallForces", wallForces_);
     binaryState::writeBlock(os, "populations", f_.data(), f_.size());
@@ -668,6 +886,34 @@ void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
     const word lattice(binaryState::readEntry<word>(is, "lattice"));
     const word prec(binaryState::readEntry<word>(is, "precision"));
     const labelVector cells(binaryState::readEntry<labelVector>(is, "cells"));
+    const boxDecomposition& dec = domain_.decomposition();
+    if (dec.decomposed())
+    {
+        const labelVector blocks
+        (
+            binaryState::readEntry<labelVector>
+            (
+                is, "blocks",
+                "a state written by a serial run (or a corrupt one): a"
+                " parallel run continues its own processor*/ states only."
+                "\n    Continue this state with a serial run, or start the"
+                " parallel run from the start time"
+            )
+        );
+        const labelVector offset
+        (
+            binaryState::readEntry<labelVector>(is, "offset")
+        );
+        if (blocks != dec.blocks() || offset != domain_.offset())
+        {
+            FatalIOErrorInFunction(is)
+                << "The saved state is block " << offset << " of a split "
+                << blocks << "; this run splits the lattice into "
+                << dec.blocks() << " (system/" << boxDecomposition::dictName
+                << ")." << nl << "    Restart with the decomposition of the"
+                << " saved run" << exit(FatalIOError);
+        }
+    }
     const label steps = binaryState::readEntry<label>(is, "nSteps");
     wallForces_ = binaryState::readEntry<List<vector>>(is, "wallForces");
 

@@ -23,6 +23,17 @@ Description
     "fix"). Each boundary population is touched once per step, so the wall
     force of every step is known when the step ends.
 
+    In a parallel run the solver holds one block of the lattice
+    (latticeDomain::localN, at latticeDomain::offset). A ghost whose image
+    is another process's cell is a halo link: the fill sends the image
+    populations from their owner to the ghost, the fix sends the ghost
+    populations back to the image, both through Pstream's non-blocking
+    transfers, one message per neighbour process, posted before the local
+    periodic copies and completed after them. Walls, the wall forces
+    (summed over processes) and the watched quantities are those of the
+    whole lattice, so a parallel run is the serial one, bitwise in its
+    populations.
+
     With a particle coupling the solver is also the coupling's
     solidExchange<Real>: the partially saturated cells' fields and forces
     in its own precision.
@@ -126,6 +137,22 @@ class LbmSolver
         //- Wall runs, grouped by wall
         List<std::vector<wallRun>> wallRuns_;
 
+        //- The links shared with one neighbour process: the slots of
+        //  this process's ghosts that its cells feed, and the slots of
+        //  this process's cells that feed its ghosts (in the order of its
+        //  ghosts), with the transfer buffers
+        struct halo
+        {
+            label proc;
+            std::vector<std::ptrdiff_t> ghosts;
+            std::vector<std::ptrdiff_t> images;
+            std::vector<Real> sendBuffer;
+            std::vector<Real> receiveBuffer;
+        };
+
+        //- Halos by neighbour process (none in a serial run)
+        std::vector<halo> halos_;
+
 
     // Private Member Functions
 
@@ -138,9 +165,10 @@ class LbmSolver
         //- True if c is a cell of the box, false for a ghost
         bool inBox(const int c[3]) const;
 
-        //- The periodic image img of ghost cell g, and the wall face it
-        //  lies beyond (of its first non-periodic direction out of the
-        //  box), or -1 if img is a cell of the box
+        //- The periodic image img (whole-lattice cell) of ghost cell g
+        //  (of this block), and the wall face it lies beyond (of its first
+        //  non-periodic direction out of the box), or -1 if img is a cell
+        //  of the box
         label ghostImage(const int g[3], int img[3]) const;
 
         //- The bounce-back link of population i that enters cell xi from
@@ -154,14 +182,39 @@ class LbmSolver
         ) const;
 
         //- Append the links of ghost cell g: each population streaming
-        //  from g into the box comes from g's periodic image, or, beyond
-        //  a wall, bounces back there
+        //  from g into the block comes from g's periodic image (here or,
+        //  as a halo link, on another process), or, beyond a wall,
+        //  bounces back there. A halo link is the ghost slot and the
+        //  image's cell and population, per owner process
         void addGhostLinks
         (
             const int g[3],
             std::vector<periodicLink>& periodicLinks,
-            List<std::vector<wallRun>>& wallLinks
+            List<std::vector<wallRun>>& wallLinks,
+            List<std::vector<std::ptrdiff_t>>& haloGhosts,
+            List<std::vector<label>>& haloImages
         ) const;
+
+        //- Tell each neighbour which of its populations this process's
+        //  ghosts need, and set the halos
+        void setHalos
+        (
+            const List<std::vector<std::ptrdiff_t>>& haloGhosts,
+            const List<std::vector<label>>& haloImages
+        );
+
+        //- Start the halo transfers of a fill (images to ghosts) or fix
+        //  (ghosts to images); returns the first request
+        template<bool Fill>
+        label startHalos();
+
+        //- Complete them and unpack
+        template<bool Fill>
+        void finishHalos(const label request);
+
+        //- Sum the wall forces, and reduce the watched quantities if
+        //  measured, over the processes
+        void reduceOverProcesses(const bool measured);
 
         //- Sort the periodic links and merge them into runs
         static std::vector<periodicRun> mergePeriodicLinks

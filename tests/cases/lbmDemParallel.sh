@@ -1,0 +1,149 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# The coupled shear cell at phi = 0.3 (4 D_p box, 6 cells per D_p) after
+# 1000 lattice steps with mpirun -np 2 (1 1 2) and 4 (2 2 1,
+# oversubscribed), against the serial run (np 1: OpenFOAM refuses
+# -parallel on one process). Every process steps all the
+# particles; each sums the hydrodynamic forces of its own block, and the
+# sums over the processes come in another order than the serial sum, so
+# the runs agree to round-off and not bitwise. Bounds
+# asserted here, with the measured values in doc/parallel.md:
+#   particle positions |dx|/D < 1e-10, velocities |dv|/max|v| < 1e-9;
+#   fluid velocity |dU|/max|U| < 1e-9;
+#   plate stress, fluid part < 1e-9 and contact part < 1e-8 of the
+#   column's largest value, over every step.
+# A parallel run restarts from its processor directories bitwise, and its
+# function objects write one .dat in the case, with the serial columns.
+#------------------------------------------------------------------------------
+. "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
+
+vti="$LBMDEMFOAM_PROJECT_DIR/platforms/$WM_OPTIONS/testTools/readVtkImage"
+
+smallShearCell base
+setEntry base/system/shearCellDict writeVTK yes
+shearCellSetup -case base > base/log.shearCellSetup 2>&1 || fail "shearCellSetup failed"
+createParticles -case base > base/log.createParticles 2>&1 || fail "createParticles failed"
+dt=$(sed -n 's/^ *dt = \([0-9.e+-]*\) s.*/\1/p' base/log.shearCellSetup | head -1)
+[ -n "$dt" ] || fail "no lattice step in log.shearCellSetup"
+setEntry base/system/controlDict endTime "$(awk -v d="$dt" 'BEGIN { printf "%.10g", 1000.5*d }')"
+setEntry base/system/controlDict writeControl timeStep
+setEntry base/system/controlDict writeInterval 500
+addEntry base/system/controlDict functions/stress/writePrecision 17
+nP=$(sed -n 's/^ *\([0-9]*\) particles, phi reached.*/\1/p' base/log.createParticles | head -1)
+[ -n "$nP" ] || fail "no particle count in log.createParticles: $(tail -3 base/log.createParticles)"
+ids="($(seq -s ' ' 0 $((nP - 1))))"
+setEntry base/system/controlDict functions/track \
+    "{ type particleTrack; libs (demFunctionObjects); ids $ids; writeControl writeTime; writePrecision 17; log false; }"
+
+for c in ser p112 p221
+do
+    rm -rf $c; mkdir $c; cp -r base/system base/constant base/0 $c/
+done
+runCase ser || fail "serial run failed: $(tail -5 ser/log.lbmDemFoam)"
+final=$(latestTime ser)
+times=($(foamListTimes -case ser -noZero))
+note "serial: $nP particles, written times ${times[*]}"
+grep -q "^ *$nP spheres" ser/log.lbmDemFoam || fail "expected $nP spheres in the serial log"
+
+decompose p112 "(1 1 2)"
+decompose p221 "(2 2 1)"
+for c in p112 p221
+do
+    np=$(echo ${c#p} | sed 's/./& /g' | awk '{ print $1*$2*$3 }')
+    runParallel $c $np || fail "$c: parallel run failed: $(tail -5 $c/log.lbmDemFoam)"
+    checkGrep $c/log.lbmDemFoam "every process holds and steps all particles" "$c: the log says the particles are not decomposed"
+done
+
+# maxDiff <a> <b> <first column> <last column> [stride]: largest difference
+# over lines and columns, and the largest |value| of a
+maxDiff()
+{
+    paste <(grep -v '^#' "$1") <(grep -v '^#' "$2") \
+        | awk -v c0="$3" -v c1="$4" -v st="${5:-1}" '
+            { n = NF/2; for (k = c0; k <= c1; k += st) { a = $k; d = a - $(k + n)
+                if (d < 0) d = -d; if (a < 0) a = -a; if (d > m) m = d; if (a > s) s = a } }
+            END { printf "%.3e %.3e\n", m, s }'
+}
+
+# relDiff <a> <b> <columns...>: largest difference in each column relative
+# to the column's largest |value|, the largest over the columns given
+relDiff()
+{
+    local a=$1 b=$2 worst=0
+    shift 2
+    for k in "$@"
+    do
+        read d s < <(maxDiff "$a" "$b" $k $k)
+        worst=$(awk -v d="$d" -v s="$s" -v w="$worst" 'BEGIN { r = (s > 0 ? d/s : 0); printf "%.3e", (r > w ? r : w) }')
+    done
+    echo "$worst"
+}
+
+for c in p112 p221
+do
+    # Particles: positions and velocities of every particle at the end
+    a=ser/postProcessing/track/0/track.dat
+    b=$c/postProcessing/track/0/track.dat
+    [ -f "$b" ] || fail "$c wrote no track.dat in the case's postProcessing"
+    D=$(sed -n 's/.*D in \[\([0-9.e+-]*\),.*/\1/p' ser/log.lbmDemFoam | head -1)
+    cols=$((1 + 9*nP))
+    dx=0; dv=0
+    for k in 2 3 4
+    do
+        read d s < <(maxDiff <(tail -1 $a) <(tail -1 $b) $k $cols 9)
+        dx=$(awk -v d="$d" -v D="$D" -v w="$dx" 'BEGIN { r = d/D; printf "%.3e", (r > w ? r : w) }')
+    done
+    for k in 5 6 7
+    do
+        read d s < <(maxDiff <(tail -1 $a) <(tail -1 $b) $k $cols 9)
+        dv=$(awk -v d="$d" -v s="$s" -v w="$dv" 'BEGIN { r = d/s; printf "%.3e", (r > w ? r : w) }')
+    done
+
+    # Fluid velocity at the end, the whole lattice
+    "$vti" "ser/VTK/fluid_$final.vti" U | sed 1,3d > s.txt || fail "cannot read the serial fluid VTK"
+    "$vti" "$c/VTK/fluid_$final.pvti" U | sed 1,3d > p.txt || fail "cannot read $c's fluid pieces"
+    read d s < <(maxDiff s.txt p.txt 2 4)
+    dU=$(awk -v d="$d" -v s="$s" 'BEGIN { printf "%.3e", d/s }')
+
+    # Plate stresses at every step: fluid and contact parts of both plates
+    sa=ser/postProcessing/stress/0/stress.dat
+    sb=$c/postProcessing/stress/0/stress.dat
+    [ -f "$sb" ] || fail "$c wrote no stress.dat in the case's postProcessing"
+    cmp -s <(grep '^#' $sa) <(grep '^#' $sb) || fail "$c: stress.dat columns differ from serial"
+    [ "$(grep -vc '^#' $sa)" -eq "$(grep -vc '^#' $sb)" ] || fail "$c: stress.dat has another number of steps"
+    tf=$(relDiff $sa $sb 2 6 10 14)
+    tc=$(relDiff $sa $sb 3 7 11 15)
+    note "$c: particles |dx|/D $dx, |dv|/max|v| $dv; fluid |dU|/max|U| $dU; plate stress fluid $tf, contact $tc"
+
+    checkLess "$dx" 1e-10 "$c particle positions"
+    checkLess "$dv" 1e-9 "$c particle velocities"
+    checkLess "$dU" 1e-9 "$c fluid velocity"
+    checkLess "$tf" 1e-9 "$c plate stress, fluid part"
+    checkLess "$tc" 1e-8 "$c plate stress, contact part"
+done
+ls p221/VTK/particles*.vtp.series > /dev/null 2>&1 || fail "no particle VTK series in the parallel case's VTK/"
+note "ok: particles' VTK written once, in the case's VTK/"
+
+# Restart from the processor directories of the half-way time: bitwise
+mid=${times[0]}
+rm -rf r; mkdir r; cp -r p112/system p112/constant p112/0 r/
+for p in 0 1
+do
+    mkdir -p r/processor$p
+    cp -r p112/processor$p/$mid r/processor$p/
+done
+setEntry r/system/controlDict startFrom latestTime
+runParallel r 2 || fail "restarted parallel run failed: $(tail -5 r/log.lbmDemFoam)"
+checkGrep r/log.lbmDemFoam "initial state: read .*processor0/$mid/fluid/state" "restarted from processor0/$mid"
+for p in 0 1
+do
+    for f in fluid/state particles/state particles/contacts coupling/state
+    do
+        cmp -s p112/processor$p/$final/$f r/processor$p/$final/$f \
+            || fail "restart: processor$p/$final/$f differs from the uninterrupted run"
+    done
+done
+note "ok: restarted run's fluid, particle, contact and coupling states at $final bitwise equal to the uninterrupted one"
+
+echo "PASS"
+#------------------------------------------------------------------------------

@@ -1,0 +1,125 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# mpirun -np N lbmDemFoam -parallel on the fluid alone (Couette flow with a
+# body force, TRT): split across the walls' direction (1 1 2), across a
+# periodic direction whose two neighbours are one process (2 1 1), and into
+# four blocks (2 2 1, oversubscribed), the fluid fields at the end are
+# bitwise those of the serial run, the wall stresses agree to 12 digits and
+# the profile to 14. A parallel run restarts from its processor
+# directories bitwise; -postProcess runs in parallel; a serial state, a
+# wrong process count and a graph method are refused.
+#------------------------------------------------------------------------------
+. "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
+
+vti="$LBMDEMFOAM_PROJECT_DIR/platforms/$WM_OPTIONS/testTools/readVtkImage"
+
+copyCase lbm/couette ser
+setEntry ser/constant/fluidProperties acceleration "(50 0 0)"
+setEntry ser/constant/fluidProperties collision TRT
+setEntry ser/system/controlDict writeControl timeStep
+setEntry ser/system/controlDict writeInterval 101
+setEntry ser/system/controlDict endTime 0.000172     # 304 steps
+setEntry ser/system/controlDict functions/wallStress/writeInterval 1
+runCase ser || fail "serial run failed"
+times=($(foamListTimes -case ser -noZero))
+final=${times[2]}
+note "serial: written times ${times[*]}"
+
+# compareToSerial <case>: fields bitwise, wall stress to 12 digits, profile
+compareToSerial()
+{
+    local c=$1
+    [ -f "$c/VTK/fluid_$final.pvti" ] || fail "$c wrote no fluid_$final.pvti"
+    for f in rho U
+    do
+        "$vti" "ser/VTK/fluid_$final.vti" $f > s.txt || fail "cannot read the serial VTK"
+        "$vti" "$c/VTK/fluid_$final.pvti" $f > p.txt || fail "cannot read $c's pieces as one image"
+        cmp -s s.txt p.txt || fail "$c: field $f at $final differs from serial: $(diff s.txt p.txt | head -3)"
+    done
+    note "ok: $c fields rho and U at $final bitwise equal to serial ($(($(wc -l < p.txt) - 3)) cells)"
+
+    paste <(grep -v '^#' ser/postProcessing/wallStress/0/wallStress.dat) \
+          <(grep -v '^#' "$c/postProcessing/wallStress/0/wallStress.dat") \
+        | awk '{ n = NF/2; if ($1 != $(n + 1)) bad = 1
+                 for (k = 2; k <= n; ++k) { a = $k; b = $(k + n); s = (a < 0 ? -a : a); d = a - b; if (d < 0) d = -d
+                     if (s > 1e-6 && d/s > m) m = d/s } ++lines }
+               END { printf "%d %.3e %d\n", lines, m, bad }' > cmp.txt
+    read lines rel bad < cmp.txt
+    [ "$lines" -ge 300 ] && [ "$bad" -eq 0 ] || fail "$c: wallStress.dat has $lines lines or other times than serial"
+    checkLess "$rel" 1e-12 "$c wall stress relative difference over $lines steps"
+    note "ok: $c wall stress agrees to $rel over $lines steps"
+
+    paste "ser/postProcessing/profile/$final/profile.dat" "$c/postProcessing/profile/$final/profile.dat" \
+        | awk '!/^#/ { n = NF/2; for (k = 1; k <= n; ++k) { s = ($k < 0 ? -$k : $k); d = $k - $(k + n); if (d < 0) d = -d; if (s > 1e-6 && d/s > m) m = d/s } }
+               END { printf "%.3e\n", m }' > prof.txt
+    checkLess "$(cat prof.txt)" 1e-14 "$c profile relative difference"
+}
+
+for split in "1 1 2" "2 1 1" "2 2 1"
+do
+    c="p${split// /}"
+    rm -rf "$c"; mkdir "$c"; cp -r ser/system ser/constant "$c"/
+    decompose "$c" "($split)"
+    np=$(echo $split | awk '{ print $1*$2*$3 }')
+    runParallel "$c" "$np" || fail "$c: parallel run failed: $(tail -5 "$c/log.lbmDemFoam")"
+    checkGrep "$c/log.lbmDemFoam" "split into ${split// / x } blocks" "$c split into $split blocks"
+    [ -f "$c/processor$((np - 1))/$final/fluid/state" ] || fail "$c: no state in processor$((np - 1))/$final"
+    compareToSerial "$c"
+done
+
+# Restart from the processor directories after an odd and an even step count
+for k in 0 1
+do
+    r="restart$k"
+    rm -rf "$r"; mkdir "$r"; cp -r p112/system p112/constant "$r"/
+    for p in 0 1
+    do
+        mkdir -p "$r/processor$p"
+        cp -r "p112/processor$p/${times[$k]}" "$r/processor$p/"
+    done
+    setEntry "$r/system/controlDict" startFrom latestTime
+    runParallel "$r" 2 || fail "$r: restarted run failed: $(tail -5 "$r/log.lbmDemFoam")"
+    checkGrep "$r/log.lbmDemFoam" "initial state: read .*processor0/${times[$k]}/fluid/state" \
+        "$r restarted from processor0/${times[$k]}"
+    for p in 0 1
+    do
+        cmp "p112/processor$p/$final/fluid/state" "$r/processor$p/$final/fluid/state" \
+            || fail "$r: processor$p state at $final differs from the unsplit run"
+    done
+    note "ok: $r states at $final bitwise equal to the uninterrupted parallel run"
+done
+
+# -postProcess in parallel: the wall stress of the latest time, as serial
+lbmDemFoam -case ser -postProcess -latestTime > ser/log.postProcess 2>&1 \
+    || fail "serial -postProcess failed"
+runParallel p112 2 -postProcess -latestTime || fail "parallel -postProcess failed: $(tail -5 p112/log.lbmDemFoam)"
+a=$(ls ser/postProcessing/wallStress/0/wallStress_*.dat 2>/dev/null | head -1)
+b=$(ls p112/postProcessing/wallStress/0/wallStress_*.dat 2>/dev/null | head -1)
+[ -n "$b" ] || fail "parallel -postProcess wrote no wall stress"
+paste <(grep -v '^#' "$a") <(grep -v '^#' "$b") \
+    | awk '{ n = NF/2; for (k = 2; k <= n; ++k) { s = ($k < 0 ? -$k : $k); d = $k - $(k + n); if (d < 0) d = -d; if (s > 1e-6 && d/s > m) m = d/s } }
+           END { printf "%.3e\n", m }' > pp.txt
+checkLess "$(cat pp.txt)" 1e-12 "parallel -postProcess wall stress against serial"
+
+# Refusals: a parallel run's states in a serial run, a serial state in a
+# parallel run, the wrong process count, a graph method
+runCase p112 && fail "a serial run beside a parallel run's states was accepted"
+checkGrep p112/log.lbmDemFoam "parallel run's state .*processor0/.*/fluid/state" "processor states refused in a serial run"
+checkGrep p112/log.lbmDemFoam "mpirun -np N lbmDemFoam -parallel" "refusal names the parallel command"
+rm -rf bad; mkdir bad; cp -r ser/system ser/constant "ser/${times[1]}" bad/
+setEntry bad/system/controlDict startFrom latestTime
+decompose bad "(1 1 2)"
+runParallel bad 2 && fail "a parallel run from a serial state was accepted"
+checkGrep bad/log.lbmDemFoam "serial run's state .*${times[1]}/fluid/state" "serial state refused"
+rm -rf "bad/${times[1]}"
+decompose bad "(1 1 4)"
+runParallel bad 2 && fail "numberOfSubdomains 4 on 2 processes was accepted"
+checkGrep bad/log.lbmDemFoam "numberOfSubdomains 4 but the run has 2 processes" "wrong process count refused"
+decompose bad "(1 1 2)"
+setEntry bad/system/decomposeParDict method scotch
+runParallel bad 2 && fail "method scotch was accepted"
+checkGrep bad/log.lbmDemFoam "method scotch is not available" "graph method refused"
+checkGrep bad/log.lbmDemFoam "decomposeParDict" "refusal names the file"
+
+echo "PASS"
+#------------------------------------------------------------------------------
