@@ -3,11 +3,12 @@
 # mpirun -np N lbmDemFoam -parallel on the fluid alone (Couette flow with a
 # body force, TRT): split across the walls' direction (1 1 2), across a
 # periodic direction whose two neighbours are one process (2 1 1), and into
-# four blocks (2 2 1, oversubscribed), the fluid fields at the end are
-# bitwise those of the serial run, the wall stresses agree to 12 digits and
-# the profile to 14. A parallel run restarts from its processor
-# directories bitwise; -postProcess runs in parallel; a serial state, a
-# wrong process count and a graph method are refused.
+# four blocks (2 2 1, oversubscribed; also with D3Q19 in single precision),
+# the fluid fields at the end are bitwise those of the serial run, the wall
+# stresses agree to 12 digits and the plane-averaged profile to 14. A parallel run restarts from its processor directories
+# bitwise; -postProcess runs in parallel; states of the other kind of run
+# (serial or parallel), a wrong process count and a graph method are
+# refused.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -25,20 +26,28 @@ times=($(foamListTimes -case ser -noZero))
 final=${times[2]}
 note "serial: written times ${times[*]}"
 
-# compareToSerial <case>: fields bitwise, wall stress to 12 digits, profile
+# D3Q19 (edge links to the diagonal neighbours) in single precision
+rm -rf ser19; mkdir ser19; cp -r ser/system ser/constant ser19/
+setEntry ser19/constant/fluidProperties lattice D3Q19
+addEntry ser19/constant/fluidProperties precision single
+runCase ser19 || fail "serial D3Q19 single run failed"
+
+
+# compareToSerial <case> [serial case]: fields bitwise, wall stress to 12
+# digits, profile to 14 (both summed in double, also in single precision)
 compareToSerial()
 {
-    local c=$1
+    local c=$1 ser=${2:-ser}
     [ -f "$c/VTK/fluid_$final.pvti" ] || fail "$c wrote no fluid_$final.pvti"
     for f in rho U
     do
-        "$vti" "ser/VTK/fluid_$final.vti" $f > s.txt || fail "cannot read the serial VTK"
+        "$vti" "$ser/VTK/fluid_$final.vti" $f > s.txt || fail "cannot read the serial VTK"
         "$vti" "$c/VTK/fluid_$final.pvti" $f > p.txt || fail "cannot read $c's pieces as one image"
         cmp -s s.txt p.txt || fail "$c: field $f at $final differs from serial: $(diff s.txt p.txt | head -3)"
     done
     note "ok: $c fields rho and U at $final bitwise equal to serial ($(($(wc -l < p.txt) - 3)) cells)"
 
-    paste <(grep -v '^#' ser/postProcessing/wallStress/0/wallStress.dat) \
+    paste <(grep -v '^#' $ser/postProcessing/wallStress/0/wallStress.dat) \
           <(grep -v '^#' "$c/postProcessing/wallStress/0/wallStress.dat") \
         | awk '{ n = NF/2; if ($1 != $(n + 1)) bad = 1
                  for (k = 2; k <= n; ++k) { a = $k; b = $(k + n); s = (a < 0 ? -a : a); d = a - b; if (d < 0) d = -d
@@ -49,7 +58,7 @@ compareToSerial()
     checkLess "$rel" 1e-12 "$c wall stress relative difference over $lines steps"
     note "ok: $c wall stress agrees to $rel over $lines steps"
 
-    paste "ser/postProcessing/profile/$final/profile.dat" "$c/postProcessing/profile/$final/profile.dat" \
+    paste "$ser/postProcessing/profile/$final/profile.dat" "$c/postProcessing/profile/$final/profile.dat" \
         | awk '!/^#/ { n = NF/2; for (k = 1; k <= n; ++k) { s = ($k < 0 ? -$k : $k); d = $k - $(k + n); if (d < 0) d = -d; if (s > 1e-6 && d/s > m) m = d/s } }
                END { printf "%.3e\n", m }' > prof.txt
     checkLess "$(cat prof.txt)" 1e-14 "$c profile relative difference"
@@ -66,6 +75,12 @@ do
     [ -f "$c/processor$((np - 1))/$final/fluid/state" ] || fail "$c: no state in processor$((np - 1))/$final"
     compareToSerial "$c"
 done
+
+c=p221_19
+rm -rf $c; mkdir $c; cp -r ser19/system ser19/constant $c/
+decompose $c "(2 2 1)"
+runParallel $c 4 || fail "$c: parallel run failed: $(tail -5 $c/log.lbmDemFoam)"
+compareToSerial $c ser19
 
 # Restart from the processor directories after an odd and an even step count
 for k in 0 1

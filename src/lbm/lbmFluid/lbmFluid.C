@@ -424,6 +424,19 @@ void Foam::lbmFluid::report(Ostream& os) const
         << ", mass drift " << s.mass/domain_->nCells() - 1
         << setprecision(6);
 
+    if (domain_->decomposition().decomposed() && reportSteps_ > 0)
+    {
+        // Process 0's share of its step (the others' are alike)
+        double halo, wait, reduce;
+        solver_->exchangeSeconds(halo, wait, reduce);
+        os  << nl << "        parallel: halo exchange " << setprecision(3)
+            << 1e3*halo/reportSteps_ << " ms/step (waiting "
+            << 1e3*wait/reportSteps_ << "), reductions "
+            << 1e3*reduce/reportSteps_ << " ms/step, of "
+            << 1e3*kernelSeconds_/reportSteps_ << " ms/step"
+            << setprecision(6);
+    }
+
     forAll(domain_->walls(), wi)
     {
         os  << nl << "        wall " << domain_->walls()[wi].name

@@ -171,6 +171,17 @@ public:
             //  pressure relative to the reference density)
             virtual const List<vector>& wallForces() const = 0;
 
+            //- Seconds spent since the last call in the exchanges with
+            //  other processes: halo transfers (posting, packing, waiting,
+            //  unpacking), of it the wait for the neighbours' messages,
+            //  and the reductions over the processes
+            virtual void exchangeSeconds
+            (
+                double& halo,
+                double& wait,
+                double& reduce
+            ) const = 0;
+
 
         // Partially saturated cells (for a particle coupling)
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <type_traits>
 #include <algorithm>
+#include <chrono>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -305,17 +306,42 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
     // Each process asks the owners of its ghosts' images for them (cell
     // and population, in the order of its ghost slots); the owners answer
     // with their slots in that order
+    // In slot order (population by population, row by row): the packing
+    // and unpacking loops then walk through memory, not across the
+    // population blocks for every ghost cell
+    List<std::vector<std::ptrdiff_t>> ghosts(haloGhosts.size());
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
     forAll(haloImages, proc)
     {
-        if (haloImages[proc].size())
+        const std::vector<std::ptrdiff_t>& g = haloGhosts[proc];
+        if (g.empty())
         {
-            const std::vector<label>& asked = haloImages[proc];
-            labelList l(label(asked.size()));
-            std::copy(asked.begin(), asked.end(), l.begin());
-            UOPstream os(proc, buffers);
-            os << l;
+            continue;
         }
+        std::vector<std::size_t> order(g.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            order[k] = k;
+        }
+        std::sort
+        (
+            order.begin(), order.end(),
+            [&g](std::size_t a, std::size_t b) { return g[a] < g[b]; }
+        );
+
+        const std::vector<label>& asked = haloImages[proc];
+        labelList l(label(asked.size()));
+        ghosts[proc].resize(g.size());
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            ghosts[proc][k] = g[order[k]];
+            for (int m = 0; m < 4; ++m)
+            {
+                l[4*k + m] = asked[4*order[k] + m];
+            }
+        }
+        UOPstream os(proc, buffers);
+        os << l;
     }
     labelList receiveSizes;
     buffers.finishedSends(receiveSizes);
@@ -327,7 +353,7 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
     {
         halo h;
         h.proc = proc;
-        h.ghosts = haloGhosts[proc];
+        h.ghosts = ghosts[proc];
         if (receiveSizes[proc] > 0)
         {
             UIPstream is(proc, buffers);
@@ -354,10 +380,27 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
 }
 
 
+namespace
+{
+    double secondsSince(const std::chrono::steady_clock::time_point& t0)
+    {
+        return std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0
+        ).count();
+    }
+}
+
+
 template<class L, class Real>
 template<bool Fill>
 Foam::label Foam::lbm::LbmSolver<L, Real>::startHalos()
 {
+    if (halos_.empty())
+    {
+        return 0;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
     const label request = UPstream::nRequests();
     const Real* __restrict__ f = f_.data();
 
@@ -393,6 +436,7 @@ Foam::label Foam::lbm::LbmSolver<L, Real>::startHalos()
             );
         }
     }
+    haloSeconds_ += secondsSince(t0);
     return request;
 }
 
@@ -405,7 +449,9 @@ void Foam::lbm::LbmSolver<L, Real>::finishHalos(const label request)
     {
         return;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     UPstream::waitRequests(request);
+    waitSeconds_ += secondsSince(t0);
 
     Real* __restrict__ f = f_.data();
     for (const halo& h : halos_)
@@ -419,6 +465,7 @@ void Foam::lbm::LbmSolver<L, Real>::finishHalos(const label request)
             f[slot[j]] = b[j];
         }
     }
+    haloSeconds_ += secondsSince(t0);
 }
 
 
@@ -429,6 +476,7 @@ void Foam::lbm::LbmSolver<L, Real>::reduceOverProcesses(const bool measured)
     {
         return;
     }
+    const auto t0 = std::chrono::steady_clock::now();
 
     // One gather and scatter: the wall forces, then the watched sums and
     // extremes (minimum as a maximum of its negative)
@@ -465,6 +513,7 @@ void Foam::lbm::LbmSolver<L, Real>::reduceOverProcesses(const bool measured)
         stats_.rhoMax = extremes[1];
         stats_.u2Max = extremes[2];
     }
+    reduceSeconds_ += secondsSince(t0);
 }
 
 

@@ -153,6 +153,11 @@ class LbmSolver
         //- Halos by neighbour process (none in a serial run)
         std::vector<halo> halos_;
 
+        //- Seconds in the halo transfers and in the reductions
+        mutable double haloSeconds_ = 0;
+        mutable double waitSeconds_ = 0;
+        mutable double reduceSeconds_ = 0;
+
 
     // Private Member Functions
 
@@ -279,6 +284,18 @@ public:
         virtual const kernelStats& stats() const { return stats_; }
         virtual void setStatsInterval(const label n) { statsInterval_ = max(n, label(1)); }
         virtual const List<vector>& wallForces() const { return wallForces_; }
+        virtual void exchangeSeconds
+        (
+            double& halo,
+            double& wait,
+            double& reduce
+        ) const
+        {
+            halo = haloSeconds_;
+            wait = waitSeconds_;
+            reduce = reduceSeconds_;
+            haloSeconds_ = waitSeconds_ = reduceSeconds_ = 0;
+        }
 
         virtual void snapshot();
         virtual label snapshotSteps() const { return snapshotSteps_; }
