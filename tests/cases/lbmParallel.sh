@@ -6,7 +6,8 @@
 # four blocks (2 2 1, oversubscribed; also with D3Q19 in single precision),
 # the fluid fields at the end are bitwise those of the serial run, the wall
 # stresses agree to 12 digits and the plane-averaged profile to 14. A parallel run restarts from its processor directories
-# bitwise; -postProcess runs in parallel; states of the other kind of run
+# bitwise; -postProcess runs in parallel; the watchdog stops it at the
+# serial run's step and cell; states of the other kind of run
 # (serial or parallel), a wrong process count and a graph method are
 # refused.
 #------------------------------------------------------------------------------
@@ -115,6 +116,36 @@ paste <(grep -v '^#' "$a") <(grep -v '^#' "$b") \
     | awk '{ n = NF/2; for (k = 2; k <= n; ++k) { s = ($k < 0 ? -$k : $k); d = $k - $(k + n); if (d < 0) d = -d; if (s > 1e-6 && d/s > m) m = d/s } }
            END { printf "%.3e\n", m }' > pp.txt
 checkLess "$(cat pp.txt)" 1e-12 "parallel -postProcess wall stress against serial"
+
+# The watchdog in parallel: an unstable cavity (BGK, Ma 0.3) stops at the
+# step and cell of the serial run, and every process writes its block of
+# the last good state
+copyCase lbm/couette cav
+p=cav/constant/fluidProperties
+setEntry $p collision BGK
+removeEntry $p tau
+addEntry $p Ma 0.3
+setEntry $p writeVTK no
+addEntry $p watchdog "{ snapshotInterval 4; }"
+setEntry cav/constant/boxProperties L "(3.2e-4 3.2e-4 3.2e-4)"
+setEntry cav/constant/boxProperties periodic "()"
+setEntry cav/constant/boxProperties walls "{ xlo { face xMin; } xhi { face xMax; } ylo { face yMin; } yhi { face yMax; } bottom { face zMin; } top { face zMax; U (30 0 0); } }"
+removeEntry cav/system/controlDict functions
+setEntry cav/system/controlDict endTime 1e-4
+rm -rf pcav; cp -r cav pcav
+decompose pcav "(1 2 2)"
+runCase cav && fail "the serial cavity was not stopped"
+runParallel pcav 4 && fail "the parallel cavity was not stopped"
+a=$(grep -m1 "Watchdog:" cav/log.lbmDemFoam)
+b=$(grep -m1 "Watchdog:" pcav/log.lbmDemFoam | sed 's/^\[[0-9]*\] //')
+[ -n "$a" ] && [ "$a" = "$b" ] || fail "parallel watchdog message differs: '$b' against '$a'"
+note "ok: watchdog stops the parallel run as the serial one: ${a:0:100}..."
+snap=$(sed -n 's|.*is written to "/.*/\([^/]*\)"$|\1|p' cav/log.lbmDemFoam | head -1)
+for p in 0 1 2 3
+do
+    [ -f "pcav/processor$p/$snap/fluid/state" ] || fail "processor$p wrote no last good state at $snap"
+done
+note "ok: each process wrote its block of the last good state at $snap"
 
 # Refusals: a parallel run's states in a serial run, a serial state in a
 # parallel run, the wrong process count, a graph method
