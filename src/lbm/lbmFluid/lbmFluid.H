@@ -26,6 +26,14 @@ Description
     optionally, density and velocity as VTK image data in VTK/ with a
     ParaView series file.
 
+    In a parallel run (lbmDemFoam -parallel) each process holds the block
+    of the lattice that system/decomposeParDict gives it (boxDecomposition),
+    writes its state to processor<N>/<time>/fluid/state and its VTK piece
+    under VTK/fluid_<time>/, rank 0 the summary VTK/fluid_<time>.pvti; the
+    wall stresses and the watchdog are those of the whole lattice, and the
+    progress line adds process 0's time in the halo exchange and the
+    reductions.
+
 Usage
     The box, its periodic faces and its walls are those of the case, in
     constant/boxProperties (boxDomain); its lengths must be whole numbers
