@@ -351,16 +351,14 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
     halos_.clear();
     forAll(haloImages, proc)
     {
-        halo h;
-        h.proc = proc;
-        h.ghosts = ghosts[proc];
+        std::vector<std::ptrdiff_t> images;
         if (receiveSizes[proc] > 0)
         {
             UIPstream is(proc, buffers);
             const labelList asked(is);
             for (label k = 0; k < asked.size(); k += 4)
             {
-                h.images.push_back
+                images.push_back
                 (
                     asked[k + 3]*bs
                   + grid_.index
@@ -370,12 +368,70 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
                 );
             }
         }
-        if (h.ghosts.size() || h.images.size())
+        if (ghosts[proc].size() || images.size())
         {
-            h.sendBuffer.resize(max(h.ghosts.size(), h.images.size()));
+            halo h;
+            h.proc = proc;
+            h.ghosts = slotRuns(ghosts[proc]);
+            h.images = slotRuns(images);
+            h.nGhosts = ghosts[proc].size();
+            h.nImages = images.size();
+            h.sendBuffer.resize(max(h.nGhosts, h.nImages));
             h.receiveBuffer.resize(h.sendBuffer.size());
             halos_.push_back(std::move(h));
         }
+    }
+}
+
+
+template<class L, class Real>
+std::vector<typename Foam::lbm::LbmSolver<L, Real>::slotRun>
+Foam::lbm::LbmSolver<L, Real>::slotRuns
+(
+    const std::vector<std::ptrdiff_t>& slots
+)
+{
+    std::vector<slotRun> runs;
+    for (const std::ptrdiff_t s : slots)
+    {
+        if (runs.size() && s == runs.back().first + runs.back().second)
+        {
+            ++runs.back().second;
+        }
+        else
+        {
+            runs.push_back({s, 1});
+        }
+    }
+    return runs;
+}
+
+
+template<class L, class Real>
+template<bool ToBuffer>
+void Foam::lbm::LbmSolver<L, Real>::copyRuns
+(
+    Real* __restrict__ f,
+    const std::vector<slotRun>& runs,
+    Real* __restrict__ buffer
+)
+{
+    for (const slotRun& r : runs)
+    {
+        Real* __restrict__ p = f + r.first;
+        const std::ptrdiff_t n = r.second;
+        for (std::ptrdiff_t j = 0; j < n; ++j)
+        {
+            if (ToBuffer)
+            {
+                buffer[j] = p[j];
+            }
+            else
+            {
+                p[j] = buffer[j];
+            }
+        }
+        buffer += n;
     }
 }
 
@@ -402,37 +458,33 @@ Foam::label Foam::lbm::LbmSolver<L, Real>::startHalos()
     }
     const auto t0 = std::chrono::steady_clock::now();
     const label request = UPstream::nRequests();
-    const Real* __restrict__ f = f_.data();
 
     for (halo& h : halos_)
     {
         // Fill: the images go to the neighbour's ghosts; fix: back
-        const std::vector<std::ptrdiff_t>& out = Fill ? h.images : h.ghosts;
-        const std::vector<std::ptrdiff_t>& in = Fill ? h.ghosts : h.images;
+        const std::ptrdiff_t nOut = Fill ? h.nImages : h.nGhosts;
+        const std::ptrdiff_t nIn = Fill ? h.nGhosts : h.nImages;
 
-        if (in.size())
+        if (nIn)
         {
             UIPstream::read
             (
                 Pstream::commsTypes::nonBlocking, h.proc,
                 reinterpret_cast<char*>(h.receiveBuffer.data()),
-                in.size()*sizeof(Real)
+                nIn*sizeof(Real)
             );
         }
-        if (out.size())
+        if (nOut)
         {
-            Real* __restrict__ b = h.sendBuffer.data();
-            const std::ptrdiff_t* __restrict__ slot = out.data();
-            const std::ptrdiff_t n = out.size();
-            for (std::ptrdiff_t j = 0; j < n; ++j)
-            {
-                b[j] = f[slot[j]];
-            }
+            copyRuns<true>
+            (
+                f_.data(), Fill ? h.images : h.ghosts, h.sendBuffer.data()
+            );
             UOPstream::write
             (
                 Pstream::commsTypes::nonBlocking, h.proc,
                 reinterpret_cast<const char*>(h.sendBuffer.data()),
-                out.size()*sizeof(Real)
+                nOut*sizeof(Real)
             );
         }
     }
@@ -453,17 +505,12 @@ void Foam::lbm::LbmSolver<L, Real>::finishHalos(const label request)
     UPstream::waitRequests(request);
     waitSeconds_ += secondsSince(t0);
 
-    Real* __restrict__ f = f_.data();
-    for (const halo& h : halos_)
+    for (halo& h : halos_)
     {
-        const std::vector<std::ptrdiff_t>& in = Fill ? h.ghosts : h.images;
-        const Real* __restrict__ b = h.receiveBuffer.data();
-        const std::ptrdiff_t* __restrict__ slot = in.data();
-        const std::ptrdiff_t n = in.size();
-        for (std::ptrdiff_t j = 0; j < n; ++j)
-        {
-            f[slot[j]] = b[j];
-        }
+        copyRuns<false>
+        (
+            f_.data(), Fill ? h.ghosts : h.images, h.receiveBuffer.data()
+        );
     }
     haloSeconds_ += secondsSince(t0);
 }

@@ -137,18 +137,40 @@ class LbmSolver
         //- Wall runs, grouped by wall
         List<std::vector<wallRun>> wallRuns_;
 
+        //- Consecutive slots: the first and the count
+        typedef std::pair<std::ptrdiff_t, std::ptrdiff_t> slotRun;
+
         //- The links shared with one neighbour process: the slots of
         //  this process's ghosts that its cells feed, and the slots of
         //  this process's cells that feed its ghosts (in the order of its
-        //  ghosts), with the transfer buffers
+        //  ghosts), each as runs of consecutive slots (whole ghost rows
+        //  where the split is across y or z), with their counts and the
+        //  transfer buffers
         struct halo
         {
             label proc;
-            std::vector<std::ptrdiff_t> ghosts;
-            std::vector<std::ptrdiff_t> images;
+            std::vector<slotRun> ghosts;
+            std::vector<slotRun> images;
+            std::ptrdiff_t nGhosts;
+            std::ptrdiff_t nImages;
             std::vector<Real> sendBuffer;
             std::vector<Real> receiveBuffer;
         };
+
+        //- Slots as runs of consecutive ones, in their order
+        static std::vector<slotRun> slotRuns
+        (
+            const std::vector<std::ptrdiff_t>& slots
+        );
+
+        //- Copy between the populations and a buffer, run by run
+        template<bool ToBuffer>
+        static void copyRuns
+        (
+            Real* __restrict__ f,
+            const std::vector<slotRun>& runs,
+            Real* __restrict__ buffer
+        );
 
         //- Halos by neighbour process (none in a serial run)
         std::vector<halo> halos_;
