@@ -6,8 +6,9 @@
 # four blocks (2 2 1, oversubscribed; also with D3Q19 in single precision),
 # the fluid fields at the end are bitwise those of the serial run, the wall
 # stresses agree to 12 digits and the plane-averaged profile to 14. A parallel run restarts from its processor directories
-# bitwise; -postProcess runs in parallel; the watchdog stops it at the
-# serial run's step and cell; states of the other kind of run
+# bitwise (and refuses another decomposition); SIGTERM stops every process
+# at one written time; -postProcess runs in parallel; the watchdog stops
+# it at the serial run's step and cell; states of the other kind of run
 # (serial or parallel), a wrong process count and a graph method are
 # refused.
 #------------------------------------------------------------------------------
@@ -104,6 +105,42 @@ do
     done
     note "ok: $r states at $final bitwise equal to the uninterrupted parallel run"
 done
+
+# Another decomposition than the saved run's is refused at the restart
+rm -rf redec; mkdir redec; cp -r p112/system p112/constant redec/
+for p in 0 1
+do
+    mkdir -p redec/processor$p
+    cp -r "p112/processor$p/${times[0]}" redec/processor$p/
+done
+setEntry redec/system/controlDict startFrom latestTime
+decompose redec "(2 1 1)"
+runParallel redec 2 && fail "a restart with another decomposition was accepted"
+checkGrep redec/log.lbmDemFoam "saved state is block .* of a split \(1 1 2\); this run splits the lattice into \(2 1 1\)" "restart with another decomposition refused"
+
+# SIGTERM to mpirun: every process writes the same time and stops cleanly
+rm -rf sig; mkdir sig; cp -r p112/system p112/constant sig/
+setEntry sig/system/controlDict endTime 1
+setEntry sig/system/controlDict functions/wallStress/writeInterval 100
+[ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+OMP_NUM_THREADS=1 mpirun -np 2 --oversubscribe lbmDemFoam -case sig -parallel > sig/log.lbmDemFoam 2>&1 &
+pid=$!
+for i in $(seq 100)
+do
+    grep -q "^Starting time loop" sig/log.lbmDemFoam 2>/dev/null && break
+    sleep 0.1
+done
+sleep 1
+kill -TERM $pid
+wait $pid
+checkGrep sig/log.lbmDemFoam "Signal 15 caught: writing the current state and stopping" "SIGTERM caught"
+checkGrep sig/log.lbmDemFoam "^Finalising parallel run" "parallel run finalised cleanly"
+t0=$(ls sig/processor0 | grep -v '^0$' | sort -g | tail -1)
+t1=$(ls sig/processor1 | grep -v '^0$' | sort -g | tail -1)
+[ -n "$t0" ] && [ "$t0" = "$t1" ] || fail "the processes wrote different times: '$t0' and '$t1'"
+[ -f sig/processor0/$t0/fluid/state ] && [ -f sig/processor1/$t1/fluid/state ] \
+    || fail "no state at the interrupted time $t0"
+note "ok: both processes wrote their state at t = $t0 and stopped"
 
 # -postProcess in parallel: the wall stress of the latest time, as serial
 lbmDemFoam -case ser -postProcess -latestTime > ser/log.postProcess 2>&1 \
