@@ -3,13 +3,16 @@
 # The coupled shear cell at phi = 0.3 (4 D_p box, 6 cells per D_p) after
 # 1000 lattice steps with mpirun -np 2 (1 1 2) and 4 (2 2 1,
 # oversubscribed), against the serial run (np 1: OpenFOAM refuses
-# -parallel on one process). Every process steps all the
-# particles; each sums the hydrodynamic forces of its own block, and the
-# sums over the processes come in another order than the serial sum, so
-# the runs agree to round-off and not bitwise. Bounds
-# asserted here, with the measured values in doc/parallel.md:
-#   particle positions |dx|/D < 1e-10, velocities |dv|/max|v| < 1e-9;
-#   fluid velocity |dU|/max|U| < 1e-9;
+# -parallel on one process). Every process steps all the particles and
+# sums the hydrodynamic forces of its own block.
+# - Split across the gap (1 1 2), the sums are taken in the serial sum's
+#   order: particles, fluid and contact stresses are bitwise those of the
+#   serial run; the fluid's plate stress to 1e-14 (the serial run's wall
+#   sums are reductions over its threads).
+# - Split across x and y (2 2 1), the sums over the processes come in
+#   another order: round-off, with the bounds asserted here (the measured
+#   values are in doc/parallel.md): particle positions |dx|/D < 1e-10,
+#   velocities |dv|/max|v| < 1e-9; fluid velocity |dU|/max|U| < 1e-9;
 #   plate stress, fluid part < 1e-9 and contact part < 1e-8 of the
 #   column's largest value, over every step.
 # A parallel run restarts from its processor directories bitwise, and its
@@ -115,11 +118,21 @@ do
     tc=$(relDiff $sa $sb 3 7 11 15)
     note "$c: particles |dx|/D $dx, |dv|/max|v| $dv; fluid |dU|/max|U| $dU; plate stress fluid $tf, contact $tc"
 
-    checkLess "$dx" 1e-10 "$c particle positions"
-    checkLess "$dv" 1e-9 "$c particle velocities"
-    checkLess "$dU" 1e-9 "$c fluid velocity"
-    checkLess "$tf" 1e-9 "$c plate stress, fluid part"
-    checkLess "$tc" 1e-8 "$c plate stress, contact part"
+    if [ $c = p112 ]
+    then
+        for v in "$dx:particle positions" "$dv:particle velocities" "$dU:fluid velocity" "$tc:plate stress, contact part"
+        do
+            [ "${v%%:*}" = "0.000e+00" ] || fail "$c: ${v#*:} differ from serial by ${v%%:*}, expected bitwise equal"
+        done
+        note "ok: $c particles, fluid and contact stress bitwise equal to serial"
+        checkLess "$tf" 1e-14 "$c plate stress, fluid part"
+    else
+        checkLess "$dx" 1e-10 "$c particle positions"
+        checkLess "$dv" 1e-9 "$c particle velocities"
+        checkLess "$dU" 1e-9 "$c fluid velocity"
+        checkLess "$tf" 1e-9 "$c plate stress, fluid part"
+        checkLess "$tc" 1e-8 "$c plate stress, contact part"
+    fi
 done
 ls p221/VTK/particles*.vtp.series > /dev/null 2>&1 || fail "no particle VTK series in the parallel case's VTK/"
 note "ok: particles' VTK written once, in the case's VTK/"

@@ -448,36 +448,61 @@ void Foam::lbmDemCoupling::imprintParticles(const bool byPlanes)
         return;
     }
 
-    // Images one box length either way across a split periodic direction
-    // (positions are kept in the box); a sphere reaches the block if its
-    // cells floor(x -+ R) do in every split direction
-    const vector o(d.offset());
-    const vector ln(d.localN());
-    int shifts[3][2];
-    for (direction k = 0; k < 3; ++k)
+    // In x and y: cell units from the block's first cell, with images one
+    // box length either way across a split periodic direction (positions
+    // are kept in the box). In z: the whole lattice's, which the imprint
+    // takes for its block of planes as they are (sphereCover), so that a
+    // split across z covers the cells bitwise as the serial run does. A
+    // sphere reaches the block if its cells floor(x -+ R) do in every
+    // split direction
+    const labelVector& o = d.offset();
+    const labelVector& ln = d.localN();
+    const label nz = d.n().z();
+    const bool zWraps = d.periodic()[2];
+    int shifts[2][2];
+    for (direction k = 0; k < 2; ++k)
     {
         const bool images = d.periodic()[k] && blocks[k] > 1;
         shifts[k][0] = images ? -1 : 0;
         shifts[k][1] = images ? 1 : 0;
     }
+    auto reachesZ = [&](const scalar z, const scalar r)
+    {
+        if (blocks.z() == 1)
+        {
+            return true;
+        }
+        for (label k = label(std::floor(z - r)); k <= label(std::floor(z + r)); ++k)
+        {
+            const label kk = zWraps ? ((k % nz) + nz) % nz : k;
+            if (kk >= o.z() && kk < o.z() + ln.z())
+            {
+                return true;
+            }
+        }
+        return false;
+    };
 
     DynamicList<label> which(c.size());
     DynamicList<vector> x(c.size());
     DynamicList<scalar> R(c.size());
     forAll(c.x, p)
     {
-        const vector xc(c.x[p]/dx - o);
+        const vector xc(c.x[p]/dx - vector(o.x(), o.y(), 0));
         const scalar r = c.radius[p]/dx;
+        if (!reachesZ(xc.z(), r))
+        {
+            continue;
+        }
         for (int i = shifts[0][0]; i <= shifts[0][1]; ++i)
         for (int j = shifts[1][0]; j <= shifts[1][1]; ++j)
-        for (int k = shifts[2][0]; k <= shifts[2][1]; ++k)
         {
             const vector xi
             (
-                xc + cmptMultiply(vector(i, j, k), vector(d.n()))
+                xc + vector(i*scalar(d.n().x()), j*scalar(d.n().y()), 0)
             );
             bool reaches = true;
-            for (direction m = 0; m < 3; ++m)
+            for (direction m = 0; m < 2; ++m)
             {
                 reaches = reaches &&
                 (
@@ -511,6 +536,92 @@ void Foam::lbmDemCoupling::imprintParticles(const bool byPlanes)
 }
 
 
+bool Foam::lbmDemCoupling::sumsInPlaneOrder() const
+{
+    // Split across a non-periodic z only: each sphere's parts lie on the
+    // processes in rank order, as in the serial sum's plane order
+    const lbm::latticeDomain& d = fluid_.domain();
+    const labelVector& b = d.decomposition().blocks();
+    return b.x() == 1 && b.y() == 1 && b.z() > 1 && !d.periodic()[2];
+}
+
+
+template<class Type, class SumFunc>
+void Foam::lbmDemCoupling::sumOverBlocks
+(
+    List<Type>& sums,
+    const label n,
+    const SumFunc& blockSums
+) const
+{
+    // sums: n values per particle, in blocks of the particles
+    const label nBlock = blockParticle_.size();
+    const label nv = sums.size()/n;
+    List<List<Type>> parts(nv, List<Type>(nBlock, Zero));
+
+    if (sumsInPlaneOrder())
+    {
+        // The serial sum's order: process by process up the planes, each
+        // adding its parts onto the sums of the planes below; the last
+        // process's sums go to all
+        const label me = Pstream::myProcNo();
+        const label last = Pstream::nProcs() - 1;
+        sums = Zero;
+        if (me > 0)
+        {
+            IPstream is(Pstream::commsTypes::blocking, me - 1);
+            is >> sums;
+        }
+        for (label v = 0; v < nv; ++v)
+        {
+            forAll(blockParticle_, k)
+            {
+                parts[v][k] = sums[v*n + blockParticle_[k]];
+            }
+        }
+        blockSums(parts, true);
+        for (label v = 0; v < nv; ++v)
+        {
+            forAll(blockParticle_, k)
+            {
+                sums[v*n + blockParticle_[k]] = parts[v][k];
+            }
+        }
+        if (me < last)
+        {
+            OPstream os(Pstream::commsTypes::blocking, me + 1);
+            os << sums;
+        }
+        // From the last process to the master, then to all
+        if (me == last)
+        {
+            OPstream os(Pstream::commsTypes::blocking, 0);
+            os << sums;
+        }
+        if (me == 0)
+        {
+            IPstream is(Pstream::commsTypes::blocking, last);
+            is >> sums;
+        }
+        Pstream::scatter(sums);
+        return;
+    }
+
+    // Otherwise summed over the processes in a tree: round-off apart
+    blockSums(parts, false);
+    sums = Zero;
+    for (label v = 0; v < nv; ++v)
+    {
+        forAll(blockParticle_, k)
+        {
+            sums[v*n + blockParticle_[k]] += parts[v][k];
+        }
+    }
+    Pstream::listCombineGather(sums, plusEqOp<Type>());
+    Pstream::listCombineScatter(sums);
+}
+
+
 void Foam::lbmDemCoupling::particleForces()
 {
     if (!fluid_.domain().decomposition().decomposed())
@@ -519,21 +630,20 @@ void Foam::lbmDemCoupling::particleForces()
         return;
     }
 
-    vectorField f, t;
-    imprint_->forces(f, t);
-
-    // Force then torque of every particle, summed over the processes in
-    // one gather and scatter
+    // Force then torque of every particle
     const label n = particles_.cloud().size();
     List<vector> sums(2*n, Zero);
-    forAll(blockParticle_, k)
-    {
-        sums[blockParticle_[k]] += f[k];
-        sums[n + blockParticle_[k]] += t[k];
-    }
-    Pstream::listCombineGather(sums, plusEqOp<vector>());
-    Pstream::listCombineScatter(sums);
-
+    sumOverBlocks
+    (
+        sums, n,
+        [&](List<List<vector>>& parts, const bool accumulate)
+        {
+            vectorField f(parts[0]), t(parts[1]);
+            imprint_->forces(f, t, accumulate);
+            parts[0] = f;
+            parts[1] = t;
+        }
+    );
     force_ = SubList<vector>(sums, n, 0);
     torque_ = SubList<vector>(sums, n, n);
 }
@@ -551,18 +661,19 @@ void Foam::lbmDemCoupling::slavedFluid
         return;
     }
 
-    scalarField v, m;
-    imprint_->slavedFluid(v, m);
     const label n = particles_.cloud().size();
     List<scalar> sums(2*n, scalar(0));
-    forAll(blockParticle_, k)
-    {
-        sums[blockParticle_[k]] += v[k];
-        sums[n + blockParticle_[k]] += m[k];
-    }
-    Pstream::listCombineGather(sums, plusEqOp<scalar>());
-    Pstream::listCombineScatter(sums);
-
+    sumOverBlocks
+    (
+        sums, n,
+        [&](List<List<scalar>>& parts, const bool accumulate)
+        {
+            scalarField v(parts[0]), m(parts[1]);
+            imprint_->slavedFluid(v, m, accumulate);
+            parts[0] = v;
+            parts[1] = m;
+        }
+    );
     volume = SubList<scalar>(sums, n, 0);
     moment = SubList<scalar>(sums, n, n);
 }

@@ -31,9 +31,13 @@ Description
 
     In a parallel run every process holds all particles and steps the
     same DEM (the particles are not decomposed): it imprints the spheres,
-    and their periodic images, that reach its block of the lattice, and
-    the force and torque on each sphere are summed over the processes
-    before the DEM step, so that every process has the same particles.
+    and their periodic images across split x and y, that reach its block
+    of the lattice, and the force and torque on each sphere are summed over
+    the processes before the DEM step, so that every process has the same
+    particles. Split across a non-periodic z only (a shear cell split
+    across its gap), the sums are taken process after process in the
+    serial sum's plane order, and the run is the serial run, bitwise; split
+    otherwise, they are summed in a tree and agree to round-off.
 
     Refused before the first step: particles smaller than
     minCellsPerDiameter cells (default 4: the partially saturated cells drag
@@ -192,6 +196,23 @@ class lbmDemCoupling
 
         //- The fluid slaved to each particle, summed over its blocks
         void slavedFluid(scalarField& volume, scalarField& moment) const;
+
+        //- The sums over the blocks can be taken in the serial sum's order
+        //  (a split across a non-periodic z only)
+        bool sumsInPlaneOrder() const;
+
+        //- Sum per-sphere values over the blocks into sums (nv values of
+        //  n particles, value by value): blockSums(parts, accumulate) gives
+        //  this block's sums of each sphere, onto the parts' values if
+        //  accumulate. In plane order across the processes where
+        //  sumsInPlaneOrder (the serial run's bits), else in a tree
+        template<class Type, class SumFunc>
+        void sumOverBlocks
+        (
+            List<Type>& sums,
+            const label n,
+            const SumFunc& blockSums
+        ) const;
 
         //- The walls as the lubrication model takes them
         List<coupling::lubricationModel::wall> lubricationWalls() const;

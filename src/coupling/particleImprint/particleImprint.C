@@ -25,10 +25,11 @@ Foam::FixedList<bool, 3> Foam::coupling::particleImprint::wrapped
     const lbm::latticeDomain& domain
 )
 {
-    // A direction split among processes does not wrap within a block: the
-    // coupling hands the imprint each sphere's periodic images instead
+    // x or y split among processes does not wrap within a block: the
+    // coupling hands the imprint each sphere's periodic images instead;
+    // z wraps over the whole lattice's planes (sphereCover)
     FixedList<bool, 3> w(domain.periodic());
-    for (direction d = 0; d < 3; ++d)
+    for (direction d = 0; d < 2; ++d)
     {
         w[d] = w[d] && domain.decomposition().blocks()[d] == 1;
     }
@@ -46,7 +47,11 @@ Foam::coupling::particleImprint::particleImprint
     const scalar tau
 )
 :
-    cover_(solver.grid(), wrapped(solver.domain()), fraction),
+    cover_
+    (
+        solver.grid(), wrapped(solver.domain()), fraction,
+        solver.domain().offset().z(), solver.domain().n().z()
+    ),
     fields_(solver.grid(), wrapped(solver.domain())[0], w, tau),
     byPlanes_(false),
     nCovered_(0),

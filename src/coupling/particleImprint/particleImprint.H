@@ -79,8 +79,9 @@ protected:
 
     // Protected Member Functions
 
-        //- The directions in which the spheres' cells wrap within this
-        //  process's block: the periodic ones that are not decomposed
+        //- The directions in which the spheres' cells wrap: z if
+        //  periodic (over the whole lattice), x and y if periodic and not
+        //  split among processes
         static FixedList<bool, 3> wrapped(const lbm::latticeDomain& domain);
 
         //- nCovered_ and solidVolume_ from the planes', in plane order
@@ -91,7 +92,8 @@ public:
 
     // Constructors
 
-        //- On the grid and periodic directions of solver
+        //- On the grid and periodic directions of solver (its block of
+        //  planes in a decomposed lattice)
         particleImprint
         (
             const lbm::lbmSolver& solver,
@@ -135,8 +137,15 @@ public:
         ) = 0;
 
         //- Hydrodynamic force and torque (lattice units) on each sphere
-        //  of the last imprint from the solver's last step
-        virtual void forces(vectorField& force, vectorField& torque) = 0;
+        //  of the last imprint from the solver's last step; with
+        //  accumulate, its parts are added in plane order onto the values
+        //  given
+        virtual void forces
+        (
+            vectorField& force,
+            vectorField& torque,
+            const bool accumulate = false
+        ) = 0;
 
         //- Mean seconds per thread spent imprinting and taking forces
         //  inside the kernel's sweeps since the last call
@@ -145,9 +154,14 @@ public:
         //- The fluid that the collision of the last step slaved to each
         //  sphere (after forces()): the sum over its cells of its share
         //  of B, a volume (cells), and of share B |r|^2 (cells^3)
-        void slavedFluid(scalarField& volume, scalarField& moment) const
+        void slavedFluid
+        (
+            scalarField& volume,
+            scalarField& moment,
+            const bool accumulate = false
+        ) const
         {
-            fields_.sumSlaved(cover_.partStart(), volume, moment);
+            fields_.sumSlaved(cover_.partStart(), volume, moment, accumulate);
         }
 
         //- The weighting B of a covered fraction

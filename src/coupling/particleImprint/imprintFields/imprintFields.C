@@ -76,7 +76,8 @@ void Foam::coupling::imprintFields::sumParts
 (
     const std::vector<label>& partStart,
     vectorField& force,
-    vectorField& torque
+    vectorField& torque,
+    const bool accumulate
 ) const
 {
     const label n = label(partStart.size()) - 1;
@@ -86,7 +87,8 @@ void Foam::coupling::imprintFields::sumParts
     #pragma omp parallel for schedule(static)
     for (label p = 0; p < n; ++p)
     {
-        vector fp(Zero), tp(Zero);
+        vector fp(accumulate ? force[p] : Zero);
+        vector tp(accumulate ? torque[p] : Zero);
         for (label q = partStart[p]; q < partStart[p + 1]; ++q)
         {
             fp += partForce_[q];
@@ -102,7 +104,8 @@ void Foam::coupling::imprintFields::sumSlaved
 (
     const std::vector<label>& partStart,
     scalarField& volume,
-    scalarField& moment
+    scalarField& moment,
+    const bool accumulate
 ) const
 {
     const label n = label(partStart.size()) - 1;
@@ -110,7 +113,8 @@ void Foam::coupling::imprintFields::sumSlaved
     moment.setSize(n);
     for (label p = 0; p < n; ++p)
     {
-        scalar v = 0, m = 0;
+        scalar v = accumulate ? volume[p] : 0;
+        scalar m = accumulate ? moment[p] : 0;
         for (label q = partStart[p]; q < partStart[p + 1]; ++q)
         {
             v += partSlaved_[q];

@@ -185,22 +185,27 @@ public:
             const RowStart& rowStart
         );
 
-        //- Each sphere's force and torque from its parts, in plane order
+        //- Each sphere's force and torque from its parts, in plane order;
+        //  with accumulate, added in that order onto the values given
+        //  (the sums of the planes before, from another process)
         void sumParts
         (
             const std::vector<label>& partStart,
             vectorField& force,
-            vectorField& torque
+            vectorField& torque,
+            const bool accumulate = false
         ) const;
 
         //- Each sphere's slaved fluid from its parts, in plane order: the
         //  volume sum share B (cells) and the moment sum share B |r|^2
-        //  (cells^3) of its covered cells in the last step
+        //  (cells^3) of its covered cells in the last step; accumulate as
+        //  for sumParts
         void sumSlaved
         (
             const std::vector<label>& partStart,
             scalarField& volume,
-            scalarField& moment
+            scalarField& moment,
+            const bool accumulate = false
         ) const;
 };
 

@@ -54,7 +54,7 @@ Foam::label Foam::coupling::sphereCover::listRows
     const lbm::latticeGrid& g = grid_;
     const int n[3] = {g.nx, g.ny, g.nz};
     const int k = part.k;
-    const int kk = periodic_[2] ? wrapIndex(k, n[2]) : k;
+    const int kk = (periodic_[2] ? wrapIndex(k, nzWhole_) : k) - zOffset_;
 
     part.cx = c.x();
     const scalar dz = k + 0.5 - c.z();
@@ -207,11 +207,15 @@ Foam::coupling::sphereCover::sphereCover
 (
     const lbm::latticeGrid& grid,
     const FixedList<bool, 3>& periodic,
-    const solidFractionModel& fraction
+    const solidFractionModel& fraction,
+    const int zOffset,
+    const int nzWhole
 )
 :
     grid_(grid),
     periodic_(periodic),
+    zOffset_(zOffset),
+    nzWhole_(nzWhole > 0 ? nzWhole : grid.nz),
     fraction_(fraction),
     x_(),
     v_(),
@@ -255,13 +259,18 @@ void Foam::coupling::sphereCover::assign
         if (!periodic_[2])
         {
             k0 = std::max(k0, 0);
-            k1 = std::min(k1, nz - 1);
+            k1 = std::min(k1, nzWhole_ - 1);
         }
         label q = partStart_[p];
-        for (int k = k0; k <= k1; ++k, ++q)
+        for (int k = k0; k <= k1; ++k)
         {
-            const int kk = periodic_[2] ? wrapIndex(k, nz) : k;
-            planes_[kk].parts.push_back({p, q, k, 0, 0, 0, 0, 0});
+            const int kk =
+                (periodic_[2] ? wrapIndex(k, nzWhole_) : k) - zOffset_;
+            if (kk >= 0 && kk < nz)
+            {
+                planes_[kk].parts.push_back({p, q, k, 0, 0, 0, 0, 0});
+                ++q;
+            }
         }
         partStart_[p + 1] = q;
     }

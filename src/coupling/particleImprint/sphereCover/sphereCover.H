@@ -99,6 +99,13 @@ private:
         //- Periodic directions
         const FixedList<bool, 3> periodic_;
 
+        //- The grid's first plane in the whole lattice, and the whole
+        //  lattice's planes: the spheres' z and their parts' plane index k
+        //  are the whole lattice's (its periodic wrap too), so that a
+        //  block of planes covers its cells as the whole lattice does
+        const int zOffset_;
+        const int nzWhole_;
+
         //- Covered fraction method
         const solidFractionModel& fraction_;
 
@@ -154,11 +161,15 @@ public:
 
     // Constructors
 
+        //- On grid, the planes [zOffset, zOffset + grid.nz) of a lattice
+        //  of nzWhole planes (0 and grid.nz if nzWhole is 0)
         sphereCover
         (
             const lbm::latticeGrid& grid,
             const FixedList<bool, 3>& periodic,
-            const solidFractionModel& fraction
+            const solidFractionModel& fraction,
+            const int zOffset = 0,
+            const int nzWhole = 0
         );
 
 

@@ -59,7 +59,8 @@ template<class Real>
 void Foam::coupling::ParticleImprint<Real>::gather
 (
     vectorField& force,
-    vectorField& torque
+    vectorField& torque,
+    const bool accumulate
 )
 {
     // Plane by plane, as imprinted, while the plane's cells are in cache;
@@ -102,7 +103,7 @@ void Foam::coupling::ParticleImprint<Real>::gather
             );
         }
     }
-    fields_.sumParts(cover_.partStart(), force, torque);
+    fields_.sumParts(cover_.partStart(), force, torque, accumulate);
 }
 
 
@@ -160,19 +161,20 @@ template<class Real>
 void Foam::coupling::ParticleImprint<Real>::forces
 (
     vectorField& force,
-    vectorField& torque
+    vectorField& torque,
+    const bool accumulate
 )
 {
     if (byPlanes_)
     {
         // The parts' forces were taken during the sweep
         solver_.setSolidPlanes(nullptr);
-        fields_.sumParts(cover_.partStart(), force, torque);
+        fields_.sumParts(cover_.partStart(), force, torque, accumulate);
         sumPlaneStatistics();
     }
     else
     {
-        gather(force, torque);
+        gather(force, torque, accumulate);
     }
 }
 

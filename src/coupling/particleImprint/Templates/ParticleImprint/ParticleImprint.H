@@ -59,7 +59,12 @@ class ParticleImprint
         void imprintAll();
 
         //- The parts' forces from the solver's lattice-wide forces
-        void gather(vectorField& force, vectorField& torque);
+        void gather
+        (
+            vectorField& force,
+            vectorField& torque,
+            const bool accumulate
+        );
 
 
 public:
@@ -87,7 +92,12 @@ public:
             const bool byPlanes = false
         );
 
-        virtual void forces(vectorField& force, vectorField& torque);
+        virtual void forces
+        (
+            vectorField& force,
+            vectorField& torque,
+            const bool accumulate = false
+        );
 
         virtual void sweepSeconds(double& imprinting, double& forces)
         {
