@@ -523,16 +523,13 @@ void Foam::lbmDemCoupling::imprintParticles(const bool byPlanes)
     }
 
     blockParticle_.transfer(which);
-    blockX_.transfer(x);
-    blockR_.transfer(R);
-    blockV_.setSize(blockParticle_.size());
-    blockOmega_.setSize(blockParticle_.size());
+    vectorField v(blockParticle_.size()), omega(blockParticle_.size());
     forAll(blockParticle_, k)
     {
-        blockV_[k] = c.v[blockParticle_[k]]*(dt/dx);
-        blockOmega_[k] = c.omega[blockParticle_[k]]*dt;
+        v[k] = c.v[blockParticle_[k]]*(dt/dx);
+        omega[k] = c.omega[blockParticle_[k]]*dt;
     }
-    imprint_->imprint(blockX_, blockR_, blockV_, blockOmega_, byPlanes);
+    imprint_->imprint(vectorField(x), scalarField(R), v, omega, byPlanes);
 }
 
 
@@ -557,7 +554,7 @@ void Foam::lbmDemCoupling::sumOverBlocks
     // sums: n values per particle, in blocks of the particles
     const label nBlock = blockParticle_.size();
     const label nv = sums.size()/n;
-    List<List<Type>> parts(nv, List<Type>(nBlock, Zero));
+    List<Field<Type>> parts(nv, Field<Type>(nBlock, Zero));
 
     if (sumsInPlaneOrder())
     {
@@ -636,12 +633,9 @@ void Foam::lbmDemCoupling::particleForces()
     sumOverBlocks
     (
         sums, n,
-        [&](List<List<vector>>& parts, const bool accumulate)
+        [&](List<vectorField>& parts, const bool accumulate)
         {
-            vectorField f(parts[0]), t(parts[1]);
-            imprint_->forces(f, t, accumulate);
-            parts[0] = f;
-            parts[1] = t;
+            imprint_->forces(parts[0], parts[1], accumulate);
         }
     );
     force_ = SubList<vector>(sums, n, 0);
@@ -666,12 +660,9 @@ void Foam::lbmDemCoupling::slavedFluid
     sumOverBlocks
     (
         sums, n,
-        [&](List<List<scalar>>& parts, const bool accumulate)
+        [&](List<scalarField>& parts, const bool accumulate)
         {
-            scalarField v(parts[0]), m(parts[1]);
-            imprint_->slavedFluid(v, m, accumulate);
-            parts[0] = v;
-            parts[1] = m;
+            imprint_->slavedFluid(parts[0], parts[1], accumulate);
         }
     );
     volume = SubList<scalar>(sums, n, 0);

@@ -156,13 +156,10 @@ class lbmDemCoupling
         //- Lubrication force on each fluid wall in the last step (N)
         List<vector> lubricationWallForce_;
 
-        //- In a decomposed lattice: the spheres that reach this
-        //  process's block (cell units from its first cell; periodic
-        //  images across split directions are spheres of their own) and
-        //  the particle of each
+        //- In a decomposed lattice: the particle of each sphere imprinted
+        //  on this process's block (periodic images across split
+        //  directions are spheres of their own)
         labelList blockParticle_;
-        vectorField blockX_, blockV_, blockOmega_;
-        scalarField blockR_;
 
         //- Timing since the last report (s): imprint, fluid, forces, DEM
         mutable scalar seconds_[4];

@@ -15,6 +15,25 @@
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+vtkImageData* Foam::lbm::latticeVtkWriter::image
+(
+    const int n[3],
+    const int o[3],
+    const double dx,
+    const std::vector<field>& fields
+)
+{
+    // Extent in whole-lattice point indices: a parallel run's pieces tile
+    // one image
+    vtkImageData* image = vtkImageData::New();
+    image->SetExtent(o[0], o[0] + n[0], o[1], o[1] + n[1], o[2], o[2] + n[2]);
+    image->SetSpacing(dx, dx, dx);
+    image->SetOrigin(0, 0, 0);
+    addFields(image->GetCellData(), fields, long(n[0])*n[1]*n[2]);
+    return image;
+}
+
+
 std::string Foam::lbm::latticeVtkWriter::write
 (
     const std::string& timeName,
@@ -24,13 +43,9 @@ std::string Foam::lbm::latticeVtkWriter::write
     const std::vector<field>& fields
 )
 {
-    auto image = vtkSmartPointer<vtkImageData>::New();
-    image->SetDimensions(n[0] + 1, n[1] + 1, n[2] + 1);
-    image->SetSpacing(dx, dx, dx);
-    image->SetOrigin(0, 0, 0);
-    addFields(image->GetCellData(), fields, long(n[0])*n[1]*n[2]);
-
-    return writeTime<vtkXMLImageDataWriter>(image.Get(), timeName, time);
+    const int o[3] = {0, 0, 0};
+    auto whole = vtkSmartPointer<vtkImageData>::Take(image(n, o, dx, fields));
+    return writeTime<vtkXMLImageDataWriter>(whole.Get(), timeName, time);
 }
 
 
@@ -50,22 +65,12 @@ std::string Foam::lbm::latticeVtkWriter::writePiece
     ::mkdir(dir_.c_str(), 0755);
     ::mkdir((dir_ + "/" + stem).c_str(), 0755);
 
-    // The block in whole-lattice point indices: the pieces tile one image
-    auto image = vtkSmartPointer<vtkImageData>::New();
-    image->SetExtent(o[0], o[0] + n[0], o[1], o[1] + n[1], o[2], o[2] + n[2]);
-    image->SetSpacing(dx, dx, dx);
-    image->SetOrigin(0, 0, 0);
-    addFields(image->GetCellData(), fields, long(n[0])*n[1]*n[2]);
-    addTimeValue(image.Get(), time);
+    auto block = vtkSmartPointer<vtkImageData>::Take(image(n, o, dx, fields));
+    addTimeValue(block.Get(), time);
 
     const std::string piece =
         dir_ + "/" + stem + "/" + name_ + "_" + std::to_string(rank) + ".vti";
-    auto writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
-    writer->SetFileName(piece.c_str());
-    writer->SetInputData(image);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1)
+    if (!writeXml<vtkXMLImageDataWriter>(block.Get(), piece))
     {
         return std::string();
     }

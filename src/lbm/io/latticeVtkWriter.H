@@ -25,6 +25,8 @@ SourceFiles
 #include "vtkFileWriter.H"
 #include <array>
 
+class vtkImageData;
+
 namespace Foam
 {
 namespace lbm
@@ -38,6 +40,17 @@ class latticeVtkWriter
 :
     public vtkFileWriter
 {
+    //- A new image of a block of n cells of size dx at cell offset o,
+    //  the fields as cell data (the caller takes the reference)
+    static vtkImageData* image
+    (
+        const int n[3],
+        const int o[3],
+        const double dx,
+        const std::vector<field>& fields
+    );
+
+
 public:
 
     //- Construct for a directory and base name; reads an existing series

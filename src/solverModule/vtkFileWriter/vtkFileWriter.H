@@ -88,6 +88,11 @@ protected:
     template<class DataSet>
     static void addTimeValue(DataSet* data, const double time);
 
+    //- Write a data set to path with an XML writer of type Writer
+    //  (appended raw data); false on failure
+    template<class Writer, class DataSet>
+    static bool writeXml(DataSet* data, const std::string& path);
+
     //- Write the data set of one time with an XML writer of type Writer
     //  (TimeValue added, appended raw data), enter it in the series;
     //  returns the path written, empty on failure

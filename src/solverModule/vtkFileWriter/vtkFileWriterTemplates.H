@@ -58,6 +58,18 @@ void Foam::vtkFileWriter::addTimeValue(DataSet* data, const double time)
 
 
 template<class Writer, class DataSet>
+bool Foam::vtkFileWriter::writeXml(DataSet* data, const std::string& path)
+{
+    auto writer = vtkSmartPointer<Writer>::New();
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    return writer->Write() == 1;
+}
+
+
+template<class Writer, class DataSet>
 std::string Foam::vtkFileWriter::writeTime
 (
     DataSet* data,
@@ -70,12 +82,7 @@ std::string Foam::vtkFileWriter::writeTime
 
     addTimeValue(data, time);
 
-    auto writer = vtkSmartPointer<Writer>::New();
-    writer->SetFileName((dir_ + "/" + fileName).c_str());
-    writer->SetInputData(data);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1)
+    if (!writeXml<Writer>(data, dir_ + "/" + fileName))
     {
         return std::string();
     }

@@ -112,8 +112,7 @@ void Foam::lbm::LbmSolver<L, Real>::addGhostLinks
     const int g[3],
     std::vector<periodicLink>& periodicLinks,
     List<std::vector<wallRun>>& wallLinks,
-    List<std::vector<std::ptrdiff_t>>& haloGhosts,
-    List<std::vector<label>>& haloImages
+    List<std::vector<haloLink>>& haloLinks
 ) const
 {
     int img[3];
@@ -152,11 +151,10 @@ void Foam::lbm::LbmSolver<L, Real>::addGhostLinks
         }
         else if (face < 0)
         {
-            haloGhosts[owner].push_back(io*bs + gIdx);
-            haloImages[owner].push_back(img[0]);
-            haloImages[owner].push_back(img[1]);
-            haloImages[owner].push_back(img[2]);
-            haloImages[owner].push_back(io);
+            haloLinks[owner].push_back
+            (
+                {io*bs + gIdx, {img[0], img[1], img[2], io}}
+            );
         }
         else
         {
@@ -260,8 +258,7 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
     std::vector<periodicLink> periodicLinks;
     List<std::vector<wallRun>> wallLinks(domain_.walls().size());
     const label nProcs = domain_.decomposition().nBlocks();
-    List<std::vector<std::ptrdiff_t>> haloGhosts(nProcs);
-    List<std::vector<label>> haloImages(nProcs);
+    List<std::vector<haloLink>> haloLinks(nProcs);
 
     for (int z = -1; z <= n.z(); ++z)
     {
@@ -274,7 +271,7 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
                 {
                     addGhostLinks
                     (
-                        g, periodicLinks, wallLinks, haloGhosts, haloImages
+                        g, periodicLinks, wallLinks, haloLinks
                     );
                 }
             }
@@ -291,7 +288,7 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
 
     if (domain_.decomposition().decomposed())
     {
-        setHalos(haloGhosts, haloImages);
+        setHalos(haloLinks);
     }
 }
 
@@ -299,49 +296,33 @@ void Foam::lbm::LbmSolver<L, Real>::setLinks()
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::setHalos
 (
-    const List<std::vector<std::ptrdiff_t>>& haloGhosts,
-    const List<std::vector<label>>& haloImages
+    List<std::vector<haloLink>>& haloLinks
 )
 {
     // Each process asks the owners of its ghosts' images for them (cell
-    // and population, in the order of its ghost slots); the owners answer
-    // with their slots in that order
-    // In slot order (population by population, row by row): the packing
-    // and unpacking loops then walk through memory, not across the
-    // population blocks for every ghost cell
-    List<std::vector<std::ptrdiff_t>> ghosts(haloGhosts.size());
+    // and population), in the order of its ghost slots: population by
+    // population, row by row, so that the packing and unpacking loops walk
+    // through memory. The owners answer with their slots in that order
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    forAll(haloImages, proc)
+    forAll(haloLinks, proc)
     {
-        const std::vector<std::ptrdiff_t>& g = haloGhosts[proc];
-        if (g.empty())
+        std::vector<haloLink>& links = haloLinks[proc];
+        if (links.empty())
         {
             continue;
         }
-        std::vector<std::size_t> order(g.size());
-        for (std::size_t k = 0; k < order.size(); ++k)
-        {
-            order[k] = k;
-        }
         std::sort
         (
-            order.begin(), order.end(),
-            [&g](std::size_t a, std::size_t b) { return g[a] < g[b]; }
+            links.begin(), links.end(),
+            [](const haloLink& a, const haloLink& b) { return a.ghost < b.ghost; }
         );
-
-        const std::vector<label>& asked = haloImages[proc];
-        labelList l(label(asked.size()));
-        ghosts[proc].resize(g.size());
-        for (std::size_t k = 0; k < order.size(); ++k)
+        labelList asked(4*label(links.size()));
+        for (std::size_t k = 0; k < links.size(); ++k)
         {
-            ghosts[proc][k] = g[order[k]];
-            for (int m = 0; m < 4; ++m)
-            {
-                l[4*k + m] = asked[4*order[k] + m];
-            }
+            std::copy(links[k].image, links[k].image + 4, &asked[4*k]);
         }
         UOPstream os(proc, buffers);
-        os << l;
+        os << asked;
     }
     labelList receiveSizes;
     buffers.finishedSends(receiveSizes);
@@ -349,9 +330,13 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
     const labelVector& o = domain_.offset();
     const std::ptrdiff_t bs = grid_.blockSize;
     halos_.clear();
-    forAll(haloImages, proc)
+    forAll(haloLinks, proc)
     {
-        std::vector<std::ptrdiff_t> images;
+        std::vector<std::ptrdiff_t> ghosts, images;
+        for (const haloLink& lk : haloLinks[proc])
+        {
+            ghosts.push_back(lk.ghost);
+        }
         if (receiveSizes[proc] > 0)
         {
             UIPstream is(proc, buffers);
@@ -368,13 +353,13 @@ void Foam::lbm::LbmSolver<L, Real>::setHalos
                 );
             }
         }
-        if (ghosts[proc].size() || images.size())
+        if (ghosts.size() || images.size())
         {
             halo h;
             h.proc = proc;
-            h.ghosts = slotRuns(ghosts[proc]);
+            h.ghosts = slotRuns(ghosts);
             h.images = slotRuns(images);
-            h.nGhosts = ghosts[proc].size();
+            h.nGhosts = ghosts.size();
             h.nImages = images.size();
             h.sendBuffer.resize(max(h.nGhosts, h.nImages));
             h.receiveBuffer.resize(h.sendBuffer.size());

@@ -137,6 +137,14 @@ class LbmSolver
         //- Wall runs, grouped by wall
         List<std::vector<wallRun>> wallRuns_;
 
+        //- A halo link while the links are built: this process's ghost
+        //  slot, and the image's whole-lattice cell and population
+        struct haloLink
+        {
+            std::ptrdiff_t ghost;
+            label image[4];
+        };
+
         //- Consecutive slots: the first and the count
         typedef std::pair<std::ptrdiff_t, std::ptrdiff_t> slotRun;
 
@@ -210,25 +218,19 @@ class LbmSolver
 
         //- Append the links of ghost cell g: each population streaming
         //  from g into the block comes from g's periodic image (here or,
-        //  as a halo link, on another process), or, beyond a wall,
-        //  bounces back there. A halo link is the ghost slot and the
-        //  image's cell and population, per owner process
+        //  as a halo link, per owner process), or, beyond a wall,
+        //  bounces back there
         void addGhostLinks
         (
             const int g[3],
             std::vector<periodicLink>& periodicLinks,
             List<std::vector<wallRun>>& wallLinks,
-            List<std::vector<std::ptrdiff_t>>& haloGhosts,
-            List<std::vector<label>>& haloImages
+            List<std::vector<haloLink>>& haloLinks
         ) const;
 
         //- Tell each neighbour which of its populations this process's
         //  ghosts need, and set the halos
-        void setHalos
-        (
-            const List<std::vector<std::ptrdiff_t>>& haloGhosts,
-            const List<std::vector<label>>& haloImages
-        );
+        void setHalos(List<std::vector<haloLink>>& haloLinks);
 
         //- Start the halo transfers of a fill (images to ghosts) or fix
         //  (ghosts to images); returns the first request
