@@ -96,12 +96,15 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     const dictionary& ld = dict.subOrEmptyDict("lattice");
     // The stability map (doc/stability.md): at phi 0.55 the shear cell
     // was unstable at Ma 0.1 (tau 0.8, and BGK at every tau), stable at
-    // Ma 0.03 up to tau 0.8
+    // Ma 0.03 up to tau 0.8; frictional packings from phi 0.57 need
+    // Ma 0.004 (jammedMaMax)
     MaMax = inputChecks::getScalarOrDefault
     (
-        ld, "MaMax", phi >= densePhi ? 0.03 : 0.1, 0, 0.3, true,
+        ld, "MaMax",
+        jammed() ? jammedMaMax : phi >= densePhi ? 0.03 : 0.1,
+        0, 0.3, true,
         "Largest lattice Mach number of the plates (default 0.1, 0.03"
-        " from phi 0.5)"
+        " from phi 0.5, 0.004 from phi 0.56 with friction)"
     );
     tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
@@ -167,6 +170,12 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
         const scalar nu = muSim/rho;
         const scalar tauMa = 0.5 + std::sqrt(3.0)*MaMax*nu/(U*dx);
         tau = min(tauMax, tauMa);
+        if (jammed() && tau < min(tauMax, denseTauMax) && tau >= tauMin)
+        {
+            tauNote =
+                "frictional from phi " + Foam::name(jammedPhi) + ": Ma at most "
+              + Foam::name(jammedMaMax);
+        }
         if (phi >= densePhi && tau > denseTauMax)
         {
             tau = max(tauMin, denseTauMax);
@@ -185,19 +194,38 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
                 << " range)." << nl
                 << "    The lattice Mach number is (tau - 1/2) Re_p"
                 << " box_z/(2 sqrt(3) n) for n cells per diameter: use"
-                << " more cellsPerDiameter (Ma ~ 1/n), a lower gammaDot"
-                << " or a higher mu";
+                << " more cellsPerDiameter (Ma ~ 1/n), a lower gammaDot,"
+                << " a higher mu, or lattice { tauMin 0.506; } (TRT was"
+                << " measured accurate and stable down to tau 0.506)";
             inputChecks::fatal(dict, "gammaDot", os.str());
         }
     }
 
     Ma = MachAt(tau);
-    if (Ma > MaMax*(1 + 1e-9))
+    const bool jammedDefault = jammed() && !ld.found("MaMax");
+    if (Ma > MaMax*(1 + 1e-9) && jammedDefault && !stabilityCheck)
+    {
+        WarningInFunction
+            << "tau " << tau << " gives the plates a lattice Mach number "
+            << Ma << ", above " << MaMax << ", the limit measured for"
+            << " frictional packings from phi " << jammedPhi
+            << " (doc/stability.md); run as asked (stabilityCheck off)"
+            << endl;
+    }
+    else if (Ma > MaMax*(1 + 1e-9))
     {
         OStringStream os;
         os  << "tau " << tau << " gives the plates a lattice Mach number "
-            << Ma << ", above MaMax " << MaMax << "." << nl
-            << "    Remove lattice/tau to let the set-up choose, or lower"
+            << Ma << ", above MaMax " << MaMax << "." << nl;
+        if (jammedDefault)
+        {
+            os  << "    Measured (base group, 6 D_p box): frictional packings"
+                << " at phi 0.57-0.60 sheared at Ma 0.02 (tau 0.8) stray"
+                << " from the fluid's density by up to 0.20-0.33 at the"
+                << " spheres' contacts, where the watchdog stops runs (0.2);"
+                << " at Ma 0.004 by 0.13 (doc/stability.md)." << nl;
+        }
+        os  << "    Remove lattice/tau to let the set-up choose, or lower"
             << " it to " << 0.5 + (tau - 0.5)*MaMax/Ma;
         inputChecks::fatal(ld, "tau", os.str());
     }
@@ -212,44 +240,45 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
     {
         return;
     }
-    if (phi > 0.565 && (phi <= maxStablePhi || !stabilityCheck))
-    {
-        WarningInFunction
-            << "phi " << phi << " with friction: 3 of 8 runs at phi"
-            << " 0.57-0.58 (base group, 6 D_p box) were stopped by a"
-            << " watchdog at strain 0.3-2.7 (doc/stability.md); the run"
-            << " stays restartable if it is" << endl;
-    }
-    if (stabilityCheck && phi > 0.565 && phi <= maxStablePhi && wallKnFactor < 4)
+    if (stabilityCheck && phi > 0.565 && wallKnFactor < 4)
     {
         OStringStream os;
         os  << "phi " << phi << " with friction and plates only "
             << wallKnFactor << " times as stiff as the spheres: measured at"
             << " phi 0.58 (base group, 8 D_p box, tau 0.8), plates as soft"
             << " as the spheres stopped the run at strain 0.26-0.28 (with and"
-            << " without lubrication), 4 times stiffer ran to strain 1.5"
+            << " without lubrication), 4 times stiffer ran to strain 1.5;"
+            << " at phi 0.60 the density next to a plate as soft as the"
+            << " spheres ran away (to 0.4 rho0 within 300 steps)"
             << " (doc/stability.md)." << nl
             << "    Use contact { wallKnFactor 4; } (the default), or"
             << " 'stabilityCheck off;' to run it anyway";
         inputChecks::fatal(dict.subDict("contact"), "wallKnFactor", os.str());
     }
-    if (!stabilityCheck || phi <= maxStablePhi)
+    if (phi <= maxMeasuredPhi)
     {
+        return;
+    }
+    if (!stabilityCheck)
+    {
+        WarningInFunction
+            << "phi " << phi << " with friction is denser than "
+            << maxMeasuredPhi << ", the densest measured (doc/stability.md);"
+            << " the watchdogs stop the run and keep it restartable if it"
+            << " fails" << endl;
         return;
     }
     OStringStream os;
     os  << "phi " << phi << " with friction (mu_p " << muP << ") is above "
-        << maxStablePhi << ", the densest solid fraction measured stable."
-        << nl
+        << maxMeasuredPhi << ", the densest solid fraction measured." << nl
         << "    Measured at the base group (D_p 0.071 mm, eta_f 0.0206 Pa s,"
-        << " gammadot 1056 1/s, 8 cells per D_p, tau 0.8): phi 0.58 runs to"
-        << " strain 1.5 with wallKnFactor 4; phi 0.60 stops on a density"
-        << " excursion at strain 0.45-0.63 with wallKnFactor 1, 4 or 10, with"
-        << " or without lubrication. Frictionless spheres (contact/mu 0) run"
-        << " at phi 0.58." << nl
-        << "    Use phi <= " << maxStablePhi << ", or 'stabilityCheck off;'"
-        << " to run it anyway (the watchdog then stops it and writes the last"
-        << " good state)";
+        << " 6 D_p box, 8 cells per D_p): phi 0.60 runs to strain 3 with"
+        << " and without lubrication at the plates' lattice Mach 0.004"
+        << " (tau 0.56 at gammadot 1056 1/s); random packings of these"
+        << " spheres jam near phi 0.64." << nl
+        << "    Use phi <= " << maxMeasuredPhi << ", or 'stabilityCheck off;'"
+        << " to run it anyway (the watchdogs then stop it if it fails and"
+        << " write the last good state)";
     inputChecks::fatal(dict, "phi", os.str());
 }
 

@@ -66,7 +66,7 @@ public:
         scalar ReSim;               //!< 0: no similarity
         scalar similarityPhiMax;    //!< denser points are not mapped
         bool writeVTK;              //!< VTK output of the modules
-        bool stabilityCheck;        //!< refuse phi above maxStablePhi
+        bool stabilityCheck;        //!< refuse phi above maxMeasuredPhi
 
 
     // Public Data: derived
@@ -85,8 +85,17 @@ public:
 
     // Measured limits (base group, see doc/stability.md)
 
-        //- Densest frictional solid fraction measured stable
-        static constexpr scalar maxStablePhi = 0.585;
+        //- Densest frictional solid fraction measured (phi 0.60 ran to
+        //  strain 3 with and without lubrication at the plates' lattice
+        //  Mach 0.004); denser points are refused
+        static constexpr scalar maxMeasuredPhi = 0.60;
+
+        //- From this frictional solid fraction the plates' lattice Mach
+        //  number is at most jammedMaMax: at phi 0.57-0.60 the fluid's
+        //  density at the spheres' contacts strayed by up to 0.20-0.33 at
+        //  Ma 0.02 (the watchdog stops at 0.2), by 0.13 at Ma 0.004
+        static constexpr scalar jammedPhi = 0.56;
+        static constexpr scalar jammedMaMax = 0.004;
 
         //- From this solid fraction the chosen tau is at most denseTauMax
         //  (at tau 1.0 in a 6 D_p box phi 0.55 failed at strain 0.78 and
@@ -125,6 +134,10 @@ public:
         scalar H() const { return Dmax*box.z(); }
 
         scalar endTime() const { return endStrain/gammaDot; }
+
+        //- Frictional and at least jammedPhi: the plates' Mach number is
+        //  kept within jammedMaMax
+        bool jammed() const { return muP > 0 && phi >= jammedPhi; }
 
         //- Lattice Mach number of plates moving at +-U, at tau
         scalar MachAt(const scalar tau) const;

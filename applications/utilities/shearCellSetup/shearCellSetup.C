@@ -52,20 +52,23 @@ Usage
                                 // it: Allrun-steady of viscosityScaling)
     steadyState     { window 1; tolerance 0.02; }   // optional early stop
     lattice         { MaMax 0.1; tauMin 0.55; tauMax 1; }  // or { tau 0.8; }
-                                // (MaMax default 0.1, 0.03 from phi 0.5)
+                                // (MaMax default 0.1, 0.03 from phi 0.5,
+                                // 0.004 from phi 0.56 with friction)
                                 // (tau auto: chosen, the default)
     similarity      { Re 0.3; phiMax 0.55; }  // optional: Stokes-limit
                                 // similarity, up to phiMax (default 0.55)
     writeVTK        yes;        // VTK output of the fluid and particles
-    stabilityCheck  yes;        // refuse frictional phi above 0.585
+    stabilityCheck  yes;        // refuse frictional phi above 0.60
     \endverbatim
 
-    Measured limits (the base group; doc/stability.md): frictional packings
-    denser than phi 0.585 are refused (phi 0.60 stops on a density
-    excursion at strain 0.45-0.63 for every setting tried), unless
-    stabilityCheck is off; from phi 0.5 the chosen tau is at most 0.8;
-    the plates are 4 times stiffer than the spheres by default (as soft as
-    the spheres, phi 0.58 fails at strain 0.28).
+    Measured limits (the base group; doc/stability.md): from phi 0.56
+    frictional points keep the plates' lattice Mach number within 0.004
+    (at Ma 0.02, phi 0.57-0.60 stray from the fluid's density by up to
+    0.20-0.33 at the spheres' contacts; at 0.004 by 0.13); denser than
+    phi 0.60 (the densest measured) is refused unless stabilityCheck is
+    off; from phi 0.5 the chosen tau is at most 0.8; the plates are 4
+    times stiffer than the spheres by default (as soft as the spheres,
+    phi 0.58 fails at strain 0.28).
 
 \*---------------------------------------------------------------------------*/
 

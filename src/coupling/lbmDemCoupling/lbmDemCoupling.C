@@ -7,6 +7,7 @@
 #include "Pstream.H"
 #include "inputChecks.H"
 #include "IOmanip.H"
+#include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 #include <chrono>
 #include <vector>
@@ -167,6 +168,33 @@ void Foam::lbmDemCoupling::checkCase() const
             << " at phi 0.3 its eta_r was 20-24 % (tau 0.55) and 71-131 %"
             << " (tau 0.506) above TRT's; use TRT, or tau >= 0.8"
             << " (doc/stability.md)" << endl;
+    }
+
+    // Dense packings (doc/stability.md): at the spheres' contacts the
+    // fluid's density strays with the lattice Mach number
+    const scalar jammedMaMax = 0.004;
+    if (c.size() && Ma > jammedMaMax*(1 + 1e-9))
+    {
+        const vector& L = particles_.domain().L();
+        scalar volume = 0;
+        forAll(c.radius, i)
+        {
+            volume += 4.0/3.0*constant::mathematical::pi*pow3(c.radius[i]);
+        }
+        const scalar phi = volume/(L.x()*L.y()*L.z());
+        if (phi >= 0.56)
+        {
+            WarningInFunction
+                << "Solid fraction " << phi << " at lattice Mach " << Ma
+                << ": frictional packings at phi 0.57-0.60 sheared at Ma"
+                << " 0.02 strayed from the fluid's density by up to"
+                << " 0.20-0.33 at the spheres' contacts (the watchdog stops"
+                << " at 0.2), by 0.13 at Ma " << jammedMaMax
+                << " (doc/stability.md). A value that works: Ma "
+                << jammedMaMax << " (deltaT = "
+                << u.deltaTForMa(jammedMaMax, fluid_.referenceSpeed())
+                << " s)" << endl;
+        }
     }
 
     // Overlapping particles of the initial packing (a state a run wrote

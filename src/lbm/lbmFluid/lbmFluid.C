@@ -126,9 +126,21 @@ Foam::string Foam::lbmFluid::failure(const string& reason) const
     os  << " at step " << solver_->nSteps() << " (t = " << runTime_.value()
         << " s)." << nl
         << "    Density allowed: |rho/rho0 - 1| <= " << maxDensityDeviation_
-        << " (watchdog/maxDensityDeviation)" << nl
-        << "    Lower the Mach number (smaller deltaT or Ma), raise tau,"
-        << " or use TRT with magic 0.25 (most stable)";
+        << " (watchdog/maxDensityDeviation)" << nl;
+    if (driver().empty())
+    {
+        os  << "    Lower the Mach number (smaller deltaT or Ma), raise tau,"
+            << " or use TRT with magic 0.25 (most stable)";
+    }
+    else
+    {
+        // Coupled: measured in dense sheared packings (doc/stability.md)
+        os  << "    Lower the lattice Mach number (smaller deltaT or Ma; at"
+            << " a given dx that is a tau closer to 1/2): in frictional"
+            << " packings at phi 0.57-0.60 the density at the spheres'"
+            << " contacts strayed by up to 0.20-0.33 at Ma 0.02, by 0.13 at"
+            << " Ma 0.004 (doc/stability.md)";
+    }
     return os.str();
 }
 

@@ -1,0 +1,70 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# The dense end of the study: a frictional packing at phi 0.60 (base group,
+# 5 D_p box, 8 cells per D_p, gammadot 1056 1/s) runs to strain 1 without a
+# watchdog stop, with lubrication off and on, at the lattice the set-up
+# chooses (the plates' Mach number within 0.004: tau about 0.57). At tau
+# 0.8 (Ma 0.016) the fluid's density at the contacts strays by up to 0.3
+# and the watchdog stops such runs (doc/stability.md): that tau is refused
+# before anything runs, with the measurement and a tau that works; so is
+# a solid fraction above the densest measured, 0.60.
+#------------------------------------------------------------------------------
+. "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
+
+copyCase lbmDem/shearCell base
+rm -rf base/0
+d=base/system/shearCellDict
+setEntry $d phi 0.60
+setEntry $d box "(5 5 5)"
+setEntry $d endStrain 1
+setEntry $d averageFrom 0.5
+setEntry $d contact/wallKnFactor 4
+addEntry $d writeVTK no
+
+# The tutorial's tau 0.8 is refused at phi 0.60, before step 1
+(cd base && shearCellSetup > log.tau08 2>&1) && fail "phi 0.60 at tau 0.8 was accepted"
+checkGrep base/log.tau08 "above MaMax 0.004" "tau 0.8 at phi 0.60 refused on the plates' Mach number"
+checkGrep base/log.tau08 "phi 0.57-0.60 .* by up to 0.20-0.33" "the refusal names the measurement"
+checkGrep base/log.tau08 "lower it to 0.5[0-9]+" "the refusal gives a tau that works"
+checkGrep base/log.tau08 "entry 'tau'" "the refusal names the entry"
+
+# Denser than measured is refused
+setEntry $d phi 0.62
+(cd base && shearCellSetup > log.phi062 2>&1) && fail "phi 0.62 was accepted"
+checkGrep base/log.phi062 "above 0.6, the densest solid fraction measured" "phi 0.62 refused"
+
+# The set-up's own choice
+setEntry $d phi 0.60
+setEntry $d lattice/tau auto
+(cd base && shearCellSetup > log.shearCellSetup 2>&1) || fail "shearCellSetup failed: $(tail -5 base/log.shearCellSetup)"
+Ma=$(foamDictionary base/constant/shearCellValues -entry Ma -value)
+checkRange "$Ma" 0.0039 0.004 "the plates' lattice Mach number at phi 0.60"
+checkGrep base/log.shearCellSetup "frictional from phi 0.56: Ma at most 0.004" "the set-up says why"
+createParticles -case base > base/log.createParticles 2>&1 || fail "createParticles failed"
+
+for lub in none NguyenLadd
+do
+    c=lubrication_$lub
+    rm -rf $c && cp -r base $c
+    [ $lub = none ] || setEntry $c/constant/couplingProperties lubrication "{ type $lub; }"
+    runCase $c || fail "phi 0.60, lubrication $lub: the run failed: $(grep -m1 -A3 FATAL $c/log.lbmDemFoam)"
+    log=$c/log.lbmDemFoam
+    grep -q "Watchdog" $log && fail "phi 0.60, lubrication $lub: a watchdog stopped the run"
+    last=$(latestTime $c)
+    end=$(foamDictionary $c/constant/shearCellValues -entry endTime -value)
+    checkRange "$last" "$(awk -v e=$end 'BEGIN { print 0.999*e }')" "$end" "phi 0.60, lubrication $lub: the last time written (strain 1)"
+    # The largest density excursion the progress lines saw
+    dev=$(sed -n 's/.*rho\/rho0 \[\([^,]*\), \([^]]*\)\].*/\1 \2/p' $log \
+        | awk '{ a = 1 - $1; b = $2 - 1; m = (a > b ? a : b); if (m > mx) mx = m } END { print mx + 0 }')
+    checkLess "$dev" 0.2 "phi 0.60, lubrication $lub: largest |rho/rho0 - 1| of the progress lines"
+    # A jammed packing: eta_r in the thousands, the plate stress carried by
+    # the contacts
+    from=$(foamDictionary $c/constant/shearCellValues -entry averageFrom -value)
+    eta=$(suspensionScaling -series $c/postProcessing/stress/0/stress.dat -column 18 -from $from | awk '{ print $2 }')
+    checkRange "$eta" 100 1e5 "phi 0.60, lubrication $lub: eta_r over strain 0.5-1"
+    share=$(grep -v '^#' $c/postProcessing/stress/0/stress.dat | awk -v f=$from '$1 >= f { n++; a += ($2 + $10)/2; b += ($3 + $11)/2 } END { print b/(a + b) }')
+    checkRange "$share" 0.5 1 "phi 0.60, lubrication $lub: the contacts' share of the plate shear stress"
+done
+
+echo "PASS"
+#------------------------------------------------------------------------------
