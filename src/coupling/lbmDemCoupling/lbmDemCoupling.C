@@ -145,6 +145,17 @@ void Foam::lbmDemCoupling::checkCase() const
             << u.deltaTForMa(MaSafe, fluid_.referenceSpeed()) << " s)";
         inputChecks::fatal(fluid_.dict(), u.stepKey(), os.str());
     }
+    // Particles slower than the walls' Mach limit are not running away:
+    // at phi 0.58 and 33 1/s a jammed packing moved a sphere at 100 times
+    // the plates' speed (0.71 m/s, lattice Mach 0.06) and, let go on, ran
+    // to the end with the fluid within 3 % of its density
+    if (c.size())
+    {
+        OStringStream why;
+        why << "the speed at lattice Mach " << MaMax
+            << ", the walls' limit with particles";
+        particles_.raiseSpeedLimit(MaMax/u.Ma(1.0), why.str());
+    }
     if (c.size() && Ma > MaSafe*(1 + 1e-9))
     {
         WarningInFunction

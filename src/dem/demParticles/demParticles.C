@@ -52,6 +52,7 @@ Foam::demParticles::demParticles
             " or initial particle"
         )
     ),
+    speedLimitGiven_(false),
     snapshotInterval_
     (
         inputChecks::getLabelOrDefault
@@ -114,7 +115,8 @@ Foam::demParticles::demParticles
         Info<< "    initial state: " << path << nl;
     }
 
-    if (watchMaxSpeed_ <= 0)
+    speedLimitGiven_ = watchMaxSpeed_ > 0;
+    if (!speedLimitGiven_)
     {
         watchMaxSpeed_ = 100*max(solver_.domain().maxWallSpeed(), solver_.maxSpeed());
     }
@@ -250,6 +252,22 @@ void Foam::demParticles::evolve()
     reportSteps_ += nSub_;
     totalSeconds_ += sec;
     totalSteps_ += nSub_;
+}
+
+
+void Foam::demParticles::raiseSpeedLimit
+(
+    const scalar speed,
+    const string& why
+)
+{
+    if (speedLimitGiven_ || !(speed > watchMaxSpeed_))
+    {
+        return;
+    }
+    watchMaxSpeed_ = speed;
+    Info<< "    " << name() << ": watchdog speed limit raised to "
+        << watchMaxSpeed_ << " m/s (" << why.c_str() << ")" << nl;
 }
 
 

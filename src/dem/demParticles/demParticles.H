@@ -144,6 +144,7 @@ class demParticles
         //  between snapshots
         scalar watchMaxOverlap_;
         scalar watchMaxSpeed_;
+        bool speedLimitGiven_;
         label snapshotInterval_;
 
         //- Overlap/D reported, and what was seen
@@ -245,6 +246,11 @@ public:
 
             //- Largest overlap/D of the run so far
             scalar maxOverlapRun() const { return maxOverlapRun_; }
+
+            //- Raise the watchdog's default speed limit to at least speed
+            //  (m/s; a coupling: the speed its lattice carries, named in
+            //  why); a limit given as watchdog/maxSpeed stays as given
+            void raiseSpeedLimit(const scalar speed, const string& why);
 
 
         // solverModule
