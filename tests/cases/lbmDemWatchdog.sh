@@ -54,6 +54,12 @@ from=$(sed -n 's/.*initial state: read .*fluid\/state"\{0,1\} (step \([0-9]*\))$
 last=$(foamDictionary "$(latestTime c | sed 's|^|c/|')/uniform/time" -entry index -value)
 [ "$last" -gt "$step" ] || fail "the rerun stopped at step $last, before $step"
 note "ok: rerun with slavedFluid implicit continued from step $from to step $last"
+# The rerun started off the write schedule (which counts from the start
+# time): its end is written all the same
+end=$(foamDictionary c/constant/shearCellValues -entry endTime -value)
+dt=$(foamDictionary "c/$(latestTime c)/uniform/time" -entry deltaT -value)
+checkRange "$(latestTime c)" "$(awk -v e=$end -v d=$dt 'BEGIN { print e - 0.5*d }')" "$(awk -v e=$end -v d=$dt 'BEGIN { print e + 0.5*d }')" "the rerun's last time written (its end time)"
+[ -f "c/$(latestTime c)/uniform/complete" ] || fail "the end time is not marked complete"
 
 echo "PASS"
 #------------------------------------------------------------------------------

@@ -568,6 +568,17 @@ bool Foam::solverModuleList::interrupted()
 
 void Foam::solverModuleList::end()
 {
+    // The end of a run restarted off its write schedule (from a watchdog's
+    // last good state, which the schedule counts from) is no write time of
+    // it: written here, so that every run leaves its end
+    if (runTime_.timeIndex() > startIndex_ && !runTime_.writeTime())
+    {
+        runTime_.writeNow();
+        markComplete();
+        Info<< "Wrote the end time " << runTime_.timeName()
+            << " (not on the write schedule)" << nl;
+    }
+
     for (solverModule& m : modules_)
     {
         m.end();

@@ -158,7 +158,8 @@ public:
         //- Print a progress line every reportInterval steps and at the end
         void report() const;
 
-        //- Finish every module (after the last step)
+        //- Finish every module (after the last step), writing the end
+        //  time if the last step was not a write time
         void end();
 
         //- True once SIGINT or SIGTERM arrived: the host writes the
