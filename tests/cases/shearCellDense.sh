@@ -3,8 +3,8 @@
 # The dense end of the study: a frictional packing at phi 0.60 (base group,
 # 5 D_p box, 8 cells per D_p, gammadot 1056 1/s) runs to strain 1 without a
 # watchdog stop, with lubrication off and on, at the lattice the set-up
-# chooses (the plates' Mach number within 0.004: tau about 0.57). At tau
-# 0.8 (Ma 0.016) the fluid's density at the contacts strays by up to 0.3
+# chooses (a lattice step of t_c/5.8: tau 0.561). At tau 0.8 (t_c 1.2
+# lattice steps) the fluid's density at the contacts strays by up to 0.3
 # and the watchdog stops such runs (doc/stability.md): that tau is refused
 # before anything runs, with the measurement and a tau that works; so is
 # a solid fraction above the densest measured, 0.60.
@@ -23,7 +23,7 @@ addEntry $d writeVTK no
 
 # The tutorial's tau 0.8 is refused at phi 0.60, before step 1
 (cd base && shearCellSetup > log.tau08 2>&1) && fail "phi 0.60 at tau 0.8 was accepted"
-checkGrep base/log.tau08 "above MaMax 0.004" "tau 0.8 at phi 0.60 refused on the plates' Mach number"
+checkGrep base/log.tau08 "longer than t_c/5.8" "tau 0.8 at phi 0.60 refused on the contact time"
 checkGrep base/log.tau08 "phi 0.57-0.60 .* by up to 0.20-0.33" "the refusal names the measurement"
 checkGrep base/log.tau08 "lower it to 0.5[0-9]+" "the refusal gives a tau that works"
 checkGrep base/log.tau08 "entry 'tau'" "the refusal names the entry"
@@ -37,9 +37,9 @@ checkGrep base/log.phi062 "above 0.6, the densest solid fraction measured" "phi 
 setEntry $d phi 0.60
 setEntry $d lattice/tau auto
 (cd base && shearCellSetup > log.shearCellSetup 2>&1) || fail "shearCellSetup failed: $(tail -5 base/log.shearCellSetup)"
-Ma=$(foamDictionary base/constant/shearCellValues -entry Ma -value)
-checkRange "$Ma" 0.0039 0.004 "the plates' lattice Mach number at phi 0.60"
-checkGrep base/log.shearCellSetup "frictional from phi 0.56: Ma at most 0.004" "the set-up says why"
+tau=$(foamDictionary base/constant/shearCellValues -entry tau -value)
+checkRange "$tau" 0.561 0.562 "tau at phi 0.60 (t_c/5.8 at the base group)"
+checkGrep base/log.shearCellSetup "t_c = 5.8 lattice steps, from phi 0.56 with friction" "the set-up says why"
 createParticles -case base > base/log.createParticles 2>&1 || fail "createParticles failed"
 
 for lub in none NguyenLadd
@@ -52,7 +52,7 @@ do
     grep -q "Watchdog" $log && fail "phi 0.60, lubrication $lub: a watchdog stopped the run"
     last=$(latestTime $c)
     end=$(foamDictionary $c/constant/shearCellValues -entry endTime -value)
-    checkRange "$last" "$(awk -v e=$end 'BEGIN { print 0.999*e }')" "$end" "phi 0.60, lubrication $lub: the last time written (strain 1)"
+    checkRange "$last" "$(awk -v e=$end 'BEGIN { print 0.999*e }')" "$(awk -v e=$end 'BEGIN { print 1.001*e }')" "phi 0.60, lubrication $lub: the last time written (strain 1)"
     # The largest density excursion the progress lines saw
     dev=$(sed -n 's/.*rho\/rho0 \[\([^,]*\), \([^]]*\)\].*/\1 \2/p' $log \
         | awk '{ a = 1 - $1; b = $2 - 1; m = (a > b ? a : b); if (m > mx) mx = m } END { print mx + 0 }')

@@ -48,7 +48,8 @@ note "ok: eta_r direct $ed +- $sd ($nd steps), mapped $em +- $sm ($nm steps)"
 setEntry $d phi 0.58
 setEntry $d contact/wallKnFactor 4
 setEntry $d gammaDot 351
-setEntry $d lattice/tau auto        # (the tutorial's 0.8 is above Ma 0.004)
+setEntry $d lattice/tau auto        # (the tutorial's 0.8 is refused there)
+addEntry $d lattice/tauMin 0.506    # (t_c/5.8 at 6 cells per D_p: tau 0.53)
 foamDictionary $d -entry similarity -set "{ Re 0.3; }" > /dev/null
 (cd base && shearCellSetup > log.dense 2>&1) || fail "shearCellSetup at phi 0.58 failed: $(tail -5 base/log.dense)"
 checkGrep base/log.dense "similarity not applied: phi 0.58 is above its phiMax 0.55" "phi 0.58 not mapped"

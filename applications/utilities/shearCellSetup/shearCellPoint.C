@@ -96,15 +96,19 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     const dictionary& ld = dict.subOrEmptyDict("lattice");
     // The stability map (doc/stability.md): at phi 0.55 the shear cell
     // was unstable at Ma 0.1 (tau 0.8, and BGK at every tau), stable at
-    // Ma 0.03 up to tau 0.8; frictional packings from phi 0.57 need
-    // Ma 0.004 (jammedMaMax)
+    // Ma 0.03 up to tau 0.8 (frictional packings from phi 0.56 also need
+    // their contacts resolved: jammedContactSteps)
     MaMax = inputChecks::getScalarOrDefault
     (
-        ld, "MaMax",
-        jammed() ? jammedMaMax : phi >= densePhi ? 0.03 : 0.1,
-        0, 0.3, true,
+        ld, "MaMax", phi >= densePhi ? 0.03 : 0.1, 0, 0.3, true,
         "Largest lattice Mach number of the plates (default 0.1, 0.03"
-        " from phi 0.5, 0.004 from phi 0.56 with friction)"
+        " from phi 0.5)"
+    );
+    contactSteps = inputChecks::getScalarOrDefault
+    (
+        ld, "contactSteps", jammed() ? jammedContactSteps : 0, 0, 1000, false,
+        "Smallest contact time t_c in lattice steps (default 5.8 from phi"
+        " 0.56 with friction, 0: none)"
     );
     tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
@@ -170,11 +174,13 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
         const scalar nu = muSim/rho;
         const scalar tauMa = 0.5 + std::sqrt(3.0)*MaMax*nu/(U*dx);
         tau = min(tauMax, tauMa);
-        if (jammed() && tau < min(tauMax, denseTauMax) && tau >= tauMin)
+        const scalar tauC = tauForContacts();
+        if (tauC < min(tau, denseTauMax))
         {
+            tau = tauC;
             tauNote =
-                "frictional from phi " + Foam::name(jammedPhi) + ": Ma at most "
-              + Foam::name(jammedMaMax);
+                "t_c = " + Foam::name(contactSteps) + " lattice steps, from"
+                " phi " + Foam::name(jammedPhi) + " with friction";
         }
         if (phi >= densePhi && tau > denseTauMax)
         {
@@ -182,6 +188,21 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             tauNote =
                 "dense: at most " + Foam::name(denseTauMax) + " from phi "
               + Foam::name(densePhi);
+        }
+        if (tau < tauMin && tauC < tauMa)
+        {
+            OStringStream os;
+            os  << "No relaxation time in [tauMin, tauMax] = [" << tauMin
+                << ", " << tauMax << "] gives a lattice step of t_c/"
+                << contactSteps << " (contactSteps; t_c = " << contactTime
+                << " s, the stiffest contact): tau " << tauC << " would,"
+                << " below the stable and accurate range." << nl
+                << "    Dense frictional packings need their contacts"
+                << " resolved in time (doc/stability.md): use more"
+                << " cellsPerDiameter (tau - 1/2 ~ n^2), a higher mu, or"
+                << " lattice { tauMin 0.506; } (TRT was measured accurate"
+                << " and stable down to tau 0.506)";
+            inputChecks::fatal(dict, "phi", os.str());
         }
         if (tau < tauMin)
         {
@@ -202,32 +223,41 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
     }
 
     Ma = MachAt(tau);
-    const bool jammedDefault = jammed() && !ld.found("MaMax");
-    if (Ma > MaMax*(1 + 1e-9) && jammedDefault && !stabilityCheck)
-    {
-        WarningInFunction
-            << "tau " << tau << " gives the plates a lattice Mach number "
-            << Ma << ", above " << MaMax << ", the limit measured for"
-            << " frictional packings from phi " << jammedPhi
-            << " (doc/stability.md); run as asked (stabilityCheck off)"
-            << endl;
-    }
-    else if (Ma > MaMax*(1 + 1e-9))
+    if (Ma > MaMax*(1 + 1e-9))
     {
         OStringStream os;
         os  << "tau " << tau << " gives the plates a lattice Mach number "
-            << Ma << ", above MaMax " << MaMax << "." << nl;
-        if (jammedDefault)
-        {
-            os  << "    Measured (base group, 6 D_p box): frictional packings"
-                << " at phi 0.57-0.60 sheared at Ma 0.02 (tau 0.8) stray"
-                << " from the fluid's density by up to 0.20-0.33 at the"
-                << " spheres' contacts, where the watchdog stops runs (0.2);"
-                << " at Ma 0.004 by 0.13 (doc/stability.md)." << nl;
-        }
-        os  << "    Remove lattice/tau to let the set-up choose, or lower"
+            << Ma << ", above MaMax " << MaMax << "." << nl
+            << "    Remove lattice/tau to let the set-up choose, or lower"
             << " it to " << 0.5 + (tau - 0.5)*MaMax/Ma;
         inputChecks::fatal(ld, "tau", os.str());
+    }
+    const scalar tauC = tauForContacts();
+    if (tau > tauC*(1 + 1e-9))
+    {
+        OStringStream os;
+        os  << "tau " << tau << " gives a lattice step of t_c/"
+            << contactTime/((tau - 0.5)*dx*dx/(3*muSim/rho))
+            << ", longer than t_c/" << contactSteps << " (contactSteps; t_c = "
+            << contactTime << " s, the stiffest contact)." << nl
+            << "    Measured (base group, 6 D_p box): frictional packings"
+            << " at phi 0.57-0.60 with t_c 1.2 lattice steps (tau 0.8)"
+            << " stray from the fluid's density by up to 0.20-0.33 at the"
+            << " spheres' contacts, at 100, 330 and 1056 1/s, where the"
+            << " watchdog stops runs (0.2); with 5.8 by 0.13-0.18"
+            << " (doc/stability.md)." << nl;
+        if (!stabilityCheck)
+        {
+            WarningInFunction
+                << os.str().c_str() << "    Run as asked (stabilityCheck off)"
+                << endl;
+        }
+        else
+        {
+            os  << "    Remove lattice/tau to let the set-up choose, or lower"
+                << " it to " << tauC;
+            inputChecks::fatal(ld, "tau", os.str());
+        }
     }
     dt = (tau - 0.5)*dx*dx/(3*muSim/rho);
     stepsPerStrain = 1/(gammaDot*dt);
@@ -273,9 +303,9 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
         << maxMeasuredPhi << ", the densest solid fraction measured." << nl
         << "    Measured at the base group (D_p 0.071 mm, eta_f 0.0206 Pa s,"
         << " 6 D_p box, 8 cells per D_p): phi 0.60 runs to strain 3 with"
-        << " and without lubrication at the plates' lattice Mach 0.004"
-        << " (tau 0.56 at gammadot 1056 1/s); random packings of these"
-        << " spheres jam near phi 0.64." << nl
+        << " and without lubrication with the contact time 5.8 lattice"
+        << " steps (tau 0.56); random packings of these spheres jam near"
+        << " phi 0.64." << nl
         << "    Use phi <= " << maxMeasuredPhi << ", or 'stabilityCheck off;'"
         << " to run it anyway (the watchdogs then stop it if it fails and"
         << " write the last good state)";
@@ -283,15 +313,29 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
 }
 
 
-void Foam::shearCellPoint::demSteps()
+Foam::scalar Foam::shearCellPoint::stiffestContactTime() const
 {
-    // The stiffest contact: a pair of the smallest spheres, or one of them
-    // on a plate
+    // A pair of the smallest spheres, or one of them on a plate
     const scalar m = rho*pi/6*pow3(alpha*Dmax);
     const scalar l = std::log(restitution);
     const scalar zeta = -l/std::sqrt(sqr(pi) + l*l);
     const scalar omega2 = max(2*knSim/m, wallKnFactor*knSim/m);
-    contactTime = pi/std::sqrt(omega2*(1 - zeta*zeta));
+    return pi/std::sqrt(omega2*(1 - zeta*zeta));
+}
+
+
+Foam::scalar Foam::shearCellPoint::tauForContacts() const
+{
+    if (contactSteps <= 0)
+    {
+        return GREAT;
+    }
+    return 0.5 + 3*(muSim/rho)*(contactTime/contactSteps)/(dx*dx);
+}
+
+
+void Foam::shearCellPoint::demSteps()
+{
     subSteps = max(label(1), label(std::ceil(dt/(contactTime/50)*(1 - 1e-12))));
     demStep = dt/subSteps;
 }
@@ -319,6 +363,7 @@ Foam::shearCellPoint::shearCellPoint(const dictionary& dict)
     knSim = s*kn;
 
     checkStability(dict);
+    contactTime = stiffestContactTime();
     chooseLattice(dict);
     demSteps();
 }
@@ -424,7 +469,7 @@ void Foam::shearCellPoint::print(Ostream& os) const
         << "    dt = " << dt << " s, " << stepsPerStrain
         << " lattice steps per unit strain" << nl
         << "DEM" << nl
-        << "    t_c = " << contactTime << " s (smallest pair), "
+        << "    t_c = " << contactTime << " s (the stiffest contact), "
         << subSteps << " sub-steps of " << demStep << " s = t_c/"
         << contactTime/demStep << " per lattice step" << nl
         << "Run" << nl

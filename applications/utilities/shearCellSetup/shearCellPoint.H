@@ -63,6 +63,7 @@ public:
         scalar endStrain, averageFrom;
         scalar steadyWindow, steadyTolerance;   //!< window 0: no early stop
         scalar MaMax, tauMin, tauMax;
+        scalar contactSteps;        //!< smallest t_c in lattice steps
         scalar ReSim;               //!< 0: no similarity
         scalar similarityPhiMax;    //!< denser points are not mapped
         bool writeVTK;              //!< VTK output of the modules
@@ -86,16 +87,17 @@ public:
     // Measured limits (base group, see doc/stability.md)
 
         //- Densest frictional solid fraction measured (phi 0.60 ran to
-        //  strain 3 with and without lubrication at the plates' lattice
-        //  Mach 0.004); denser points are refused
+        //  strain 3 with and without lubrication with the contact time
+        //  5.8 lattice steps); denser points are refused
         static constexpr scalar maxMeasuredPhi = 0.60;
 
-        //- From this frictional solid fraction the plates' lattice Mach
-        //  number is at most jammedMaMax: at phi 0.57-0.60 the fluid's
-        //  density at the spheres' contacts strayed by up to 0.20-0.33 at
-        //  Ma 0.02 (the watchdog stops at 0.2), by 0.13 at Ma 0.004
+        //- From this frictional solid fraction the lattice step is at most
+        //  t_c/jammedContactSteps: at phi 0.57-0.60 the fluid's density at
+        //  the spheres' contacts strayed by up to 0.20-0.33 with t_c 1.2
+        //  lattice steps (tau 0.8; the watchdog stops at 0.2), at 330 and
+        //  100 1/s as at 1056, and by 0.13-0.18 with 5.8
         static constexpr scalar jammedPhi = 0.56;
-        static constexpr scalar jammedMaMax = 0.004;
+        static constexpr scalar jammedContactSteps = 5.8;
 
         //- From this solid fraction the chosen tau is at most denseTauMax
         //  (at tau 1.0 in a 6 D_p box phi 0.55 failed at strain 0.78 and
@@ -116,6 +118,14 @@ private:
         void checkStability(const dictionary& dict) const;
         void demSteps();
 
+        //- Contact time of the stiffest contact (s): a pair of the
+        //  smallest spheres, or one of them on a plate
+        scalar stiffestContactTime() const;
+
+        //- The largest tau whose lattice step is t_c/contactSteps
+        //  (GREAT: no such limit)
+        scalar tauForContacts() const;
+
 
 public:
 
@@ -135,8 +145,8 @@ public:
 
         scalar endTime() const { return endStrain/gammaDot; }
 
-        //- Frictional and at least jammedPhi: the plates' Mach number is
-        //  kept within jammedMaMax
+        //- Frictional and at least jammedPhi: the lattice step resolves
+        //  the contacts (jammedContactSteps)
         bool jammed() const { return muP > 0 && phi >= jammedPhi; }
 
         //- Lattice Mach number of plates moving at +-U, at tau

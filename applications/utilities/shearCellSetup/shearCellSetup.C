@@ -52,8 +52,10 @@ Usage
                                 // it: Allrun-steady of viscosityScaling)
     steadyState     { window 1; tolerance 0.02; }   // optional early stop
     lattice         { MaMax 0.1; tauMin 0.55; tauMax 1; }  // or { tau 0.8; }
-                                // (MaMax default 0.1, 0.03 from phi 0.5,
-                                // 0.004 from phi 0.56 with friction)
+                                // (MaMax default 0.1, 0.03 from phi 0.5)
+                                // contactSteps 5.8: a lattice step of at
+                                // most t_c/5.8 (default from phi 0.56
+                                // with friction, else 0: none)
                                 // (tau auto: chosen, the default)
     similarity      { Re 0.3; phiMax 0.55; }  // optional: Stokes-limit
                                 // similarity, up to phiMax (default 0.55)
@@ -62,9 +64,10 @@ Usage
     \endverbatim
 
     Measured limits (the base group; doc/stability.md): from phi 0.56
-    frictional points keep the plates' lattice Mach number within 0.004
-    (at Ma 0.02, phi 0.57-0.60 stray from the fluid's density by up to
-    0.20-0.33 at the spheres' contacts; at 0.004 by 0.13); denser than
+    frictional points take a lattice step of at most t_c/5.8 (with the
+    contact time t_c 1.2 lattice steps, phi 0.57-0.60 stray from the
+    fluid's density by up to 0.20-0.33 at the spheres' contacts, at 100,
+    330 and 1056 1/s; with 5.8 by 0.13-0.18); denser than
     phi 0.60 (the densest measured) is refused unless stabilityCheck is
     off; from phi 0.5 the chosen tau is at most 0.8; the plates are 4
     times stiffer than the spheres by default (as soft as the spheres,

@@ -182,9 +182,10 @@ void Foam::lbmDemCoupling::checkCase() const
     }
 
     // Dense packings (doc/stability.md): at the spheres' contacts the
-    // fluid's density strays with the lattice Mach number
-    const scalar jammedMaMax = 0.004;
-    if (c.size() && Ma > jammedMaMax*(1 + 1e-9))
+    // fluid's density strays unless the lattice step resolves the contacts
+    const scalar jammedContactSteps = 5.8;
+    const scalar tc = particles_.solver().contactTime();
+    if (c.size() && tc < jammedContactSteps*u.dt()*(1 - 1e-9))
     {
         const vector& L = particles_.domain().L();
         scalar volume = 0;
@@ -196,15 +197,14 @@ void Foam::lbmDemCoupling::checkCase() const
         if (phi >= 0.56)
         {
             WarningInFunction
-                << "Solid fraction " << phi << " at lattice Mach " << Ma
-                << ": frictional packings at phi 0.57-0.60 sheared at Ma"
-                << " 0.02 strayed from the fluid's density by up to"
-                << " 0.20-0.33 at the spheres' contacts (the watchdog stops"
-                << " at 0.2), by 0.13 at Ma " << jammedMaMax
-                << " (doc/stability.md). A value that works: Ma "
-                << jammedMaMax << " (deltaT = "
-                << u.deltaTForMa(jammedMaMax, fluid_.referenceSpeed())
-                << " s)" << endl;
+                << "Solid fraction " << phi << " with the contact time t_c = "
+                << tc/u.dt() << " lattice steps: frictional packings at phi"
+                << " 0.57-0.60 with t_c 1.2 lattice steps strayed from the"
+                << " fluid's density by up to 0.20-0.33 at the spheres'"
+                << " contacts (the watchdog stops at 0.2), with "
+                << jammedContactSteps << " by 0.13-0.18 (doc/stability.md)."
+                << " A value that works: deltaT = " << tc/jammedContactSteps
+                << " s" << endl;
         }
     }
 

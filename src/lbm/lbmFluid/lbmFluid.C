@@ -135,11 +135,11 @@ Foam::string Foam::lbmFluid::failure(const string& reason) const
     else
     {
         // Coupled: measured in dense sheared packings (doc/stability.md)
-        os  << "    Lower the lattice Mach number (smaller deltaT or Ma; at"
-            << " a given dx that is a tau closer to 1/2): in frictional"
-            << " packings at phi 0.57-0.60 the density at the spheres'"
-            << " contacts strayed by up to 0.20-0.33 at Ma 0.02, by 0.13 at"
-            << " Ma 0.004 (doc/stability.md)";
+        os  << "    Lower the lattice step (smaller deltaT or Ma; at a given"
+            << " dx that is a tau closer to 1/2): in frictional packings at"
+            << " phi 0.57-0.60 the density at the spheres' contacts strayed"
+            << " by up to 0.20-0.33 with the contact time 1.2 lattice steps,"
+            << " by 0.13-0.18 with 5.8 (doc/stability.md)";
     }
     return os.str();
 }
