@@ -7,7 +7,6 @@
 #include "Pstream.H"
 #include "inputChecks.H"
 #include "IOmanip.H"
-#include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 #include <chrono>
 #include <vector>
@@ -187,13 +186,7 @@ void Foam::lbmDemCoupling::checkCase() const
     const scalar tc = particles_.solver().contactTime();
     if (c.size() && tc < jammedContactSteps*u.dt()*(1 - 1e-9))
     {
-        const vector& L = particles_.domain().L();
-        scalar volume = 0;
-        forAll(c.radius, i)
-        {
-            volume += 4.0/3.0*constant::mathematical::pi*pow3(c.radius[i]);
-        }
-        const scalar phi = volume/(L.x()*L.y()*L.z());
+        const scalar phi = particles_.solver().solidFraction();
         if (phi >= 0.56)
         {
             WarningInFunction
