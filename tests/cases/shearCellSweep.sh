@@ -57,7 +57,8 @@ for p in sweep/tiny/*/
 do
     [ "$p/result" -nt stamp ] && fail "done point $p was rerun"
 done
-[ -f sweep/slow/phi0.1_gd1056/result ] || fail "the killed point did not finish on resume"
+[ -f sweep/slow/phi0.1_gd1056/result ] \
+    || fail "the killed point did not finish on resume (its status: $(cat sweep/slow/phi0.1_gd1056/status 2>/dev/null)): $(tail -5 log.resume)"
 note "ok: resumed, done points kept, the killed point finished"
 
 # The table: the header's columns, one row per point, the refused point
