@@ -118,9 +118,10 @@ void Foam::shearCellPoint::read(const dictionary& dict)
 
     const dictionary& simDict = dict.subOrEmptyDict("similarity");
     // Measured (doc/study.md): the mapping keeps eta_r at phi 0.3 and,
-    // within its noise, at 0.55; at 0.58 it halves it (Re_sim 0.1) or
-    // fails (Re_sim 0.3): near jamming the particles' inertia matters
-    // even at Re_p 0.03
+    // within its noise, at 0.55; from 0.56, with the contact-time step,
+    // within the scatter between packings (about 25 %), but there it
+    // needs tau close to 1/2 (tauMin 0.506): dense points are mapped
+    // only when asked
     similarityPhiMax = inputChecks::getScalarOrDefault
     (
         simDict, "phiMax", 0.55, 0, 1, true,
