@@ -5,7 +5,8 @@
 # per point, the refused point is reported with its reason while the others
 # finish, the most expensive point starts first, a sweep killed while a
 # point runs resumes (the finished points kept, the killed one rerun) and
-# ends with every good point done.
+# ends with every good point done; more packings of a group's points join
+# its directory, and points made twice are refused.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -65,15 +66,15 @@ note "ok: resumed, done points kept, the killed point finished"
 # with its reason
 t=sweep/results.dat
 [ -f $t ] || fail "no results table"
-head -1 $t | grep -q "^# group point phi gammaDot Dmax mu muP eta_r eta_r_err tau tau_err P mu_e I_v C_max Z strain steady Re_p kappa Re_sim tauLB steps wallTime status$" \
+head -1 $t | grep -q "^# group point phi gammaDot Dmax mu muP seed eta_r eta_r_err tau tau_err P mu_e I_v C_max Z strain steady Re_p kappa Re_sim tauLB steps wallTime status$" \
     || fail "the table's columns: $(head -1 $t)"
 ncol=$(head -1 $t | wc -w); ncol=$((ncol - 1))
 awk -v n=$ncol '!/^#/ && NF != n { bad = 1 } END { exit bad }' $t || fail "rows without $ncol columns"
 [ "$(grep -vc '^#' $t)" -eq 6 ] || fail "expected 6 rows, found $(grep -vc '^#' $t)"
 [ "$(grep -c ' ok$' $t)" -eq 5 ] || fail "expected 5 ok rows"
 grep -E '^bad .* refused:.*MaMax' $t > /dev/null || fail "the refused point's reason: $(grep '^bad' $t)"
-awk '!/^#/ && $NF == "ok" && !($8 > 1 && $8 < 3) { bad = 1 } END { exit bad }' $t \
-    || fail "an ok row without a plausible eta_r: $(grep ' ok$' $t | head -2)"
+awk '!/^#/ && $NF == "ok" && !($9 > 1 && $9 < 3 && $8 == 1) { bad = 1 } END { exit bad }' $t \
+    || fail "an ok row without a plausible eta_r or packing 1: $(grep ' ok$' $t | head -2)"
 note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad' $t | awk '{ print $NF }' | cut -c1-60))"
 
 # Stopped from elsewhere as Ctrl-C does (SIGTERM to the runner): the running
@@ -102,6 +103,31 @@ started=$(ls sweep2/tiny/*/log.lbmDemFoam 2> /dev/null | wc -l)
 find sweep2/tiny -mindepth 2 -maxdepth 2 -name '[0-9]*' ! -name 0 | grep -q . \
     || fail "the stopped point wrote no state"
 note "ok: stopped by SIGTERM to the runner: the running point wrote its state, the other 2 did not start"
+
+# More packings of some points of a group, in its directory; two groups
+# that make the same point, or a group part of none, are refused
+sed -e 's/^directory .*/directory "..\/sweep3";/' -e '/^    bad /d' -e '/^    slow /d' \
+    -e 's/^    tiny .*$/&\n    more    { $tiny; partOf tiny; phi 0.2; seed (2 3); }/' \
+    base/system/sweepDict > base/system/sweepDict3
+list=$(shearCellSweep -case base -dict base/system/sweepDict3 -list 2>&1) \
+    || fail "the sweep with packings was refused: $list"
+expected="tiny/phi0.1_gd528 tiny/phi0.1_gd1056 tiny/phi0.2_gd528 tiny/phi0.2_gd1056 tiny/phi0.2_gd528_seed2 tiny/phi0.2_gd528_seed3 tiny/phi0.2_gd1056_seed2 tiny/phi0.2_gd1056_seed3"
+[ "$(echo $list)" = "$expected" ] || fail "the points with packings: $(echo $list)"
+grep -q '^seed *3;' sweep3/tiny/phi0.2_gd1056_seed3/system/shearCellDict \
+    || fail "packing 3 does not have seed 3"
+grep -q 'partOf' sweep3/tiny/phi0.2_gd1056_seed3/system/shearCellDict \
+    && fail "partOf went into the point's shearCellDict"
+sed -i 's/seed (2 3);/seed (1 2);/' base/system/sweepDict3
+msg=$(shearCellSweep -case base -dict base/system/sweepDict3 -list 2>&1) \
+    && fail "two groups making the same point were accepted"
+echo "$msg" | grep -q 'groups more and tiny both make point tiny/phi0.2_gd528' \
+    || fail "the message for a point made twice: $msg"
+sed -i 's/partOf tiny;/partOf tinny;/' base/system/sweepDict3
+msg=$(shearCellSweep -case base -dict base/system/sweepDict3 -list 2>&1) \
+    && fail "a group part of no group was accepted"
+echo "$msg" | grep -q "groups/more/partOf: no group 'tinny'" \
+    || fail "the message for partOf of no group: $msg"
+note "ok: packings 2 and 3 of phi 0.2 join group tiny; a point made twice and a partOf of no group are refused"
 
 echo "PASS"
 #------------------------------------------------------------------------------

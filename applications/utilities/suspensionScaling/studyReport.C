@@ -141,7 +141,8 @@ void Foam::studyReport::writeFlowCurves
     outFile os(dir/"flowCurves.dat");
     os  << "# Flow curves of " << a.series().name()
         << ", one block (index) per phi\n"
-        << "# phi gammaDot tau tau_err eta_r eta_r_err inv_eta_r C_max\n";
+        << "# phi gammaDot tau tau_err eta_r eta_r_err inv_eta_r C_max"
+        << " packings\n";
     for (const flowCurve& c : curves)
     {
         for (std::size_t i = 0; i < c.size(); ++i)
@@ -150,7 +151,7 @@ void Foam::studyReport::writeFlowCurves
                 << c.tauErr[i] << ' ' << c.etaR[i] << ' ' << c.etaRErr[i]
                 << ' ' << 1/c.etaR[i] << ' '
                 << (c.Cmax.empty() ? std::string("NaN") : num(c.Cmax[i]))
-                << '\n';
+                << ' ' << (c.packings.empty() ? 1 : c.packings[i]) << '\n';
         }
         os  << "\n\n";
     }
@@ -663,6 +664,11 @@ void Foam::studyReport::print(const studyAnalysis& a) const
         << s.group().c_str() << ", eta_f " << s.etaF() << " Pa s, mu_p "
         << s.muP() << ", D_p " << s.Dp() << " m): " << s.curves().size()
         << " phi, " << s.nPoints() << " points";
+    const std::size_t averaged = s.nAveraged();
+    if (averaged)
+    {
+        Info<< " (" << averaged << " of them the mean of several packings)";
+    }
     if (s.skipped())
     {
         Info<< ", " << s.skipped() << " rows of the group not ok (skipped)";

@@ -13,7 +13,7 @@ Description
     Per series, into <dir>/<series>/:
     \verbatim
     flowCurves.dat          phi gammaDot tau tau_err eta_r eta_r_err
-                            inv_eta_r C_max, one block per phi
+                            inv_eta_r C_max packings, one block per phi
     herschelBulkley.dat     the fit per phi (intervals: one standard error)
     herschelBulkleyCurves.dat   the fitted tau(gammaDot), one block per phi
     curvature.dat           a b c c_err bend bend_err slope_low per phi

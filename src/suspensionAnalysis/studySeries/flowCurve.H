@@ -8,7 +8,8 @@ Class
 Description
     The measured flow curve of one solid fraction: the points (shear rate,
     stress, relative viscosity and their standard errors, largest contact
-    cluster), ordered by shear rate. SI units: gammaDot in 1/s, tau in Pa.
+    cluster, packings averaged), ordered by shear rate. SI units: gammaDot
+    in 1/s, tau in Pa.
 
 \*---------------------------------------------------------------------------*/
 
@@ -37,6 +38,9 @@ struct flowCurve
 
     //- C_max per point; empty when the table has no C_max column
     std::vector<double> Cmax;
+
+    //- The packings (seeds) averaged into each point; empty: one each
+    std::vector<double> packings;
 
     //- Number of points
     std::size_t size() const

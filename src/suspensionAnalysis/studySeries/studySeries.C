@@ -85,6 +85,76 @@ std::vector<flowCurve> curvesOf(const resultsTable& t, const parameterSet& set)
 }
 
 
+//- The points of a curve (sorted by gammaDot) at the same gammaDot, other
+//  packings of one point, averaged into one
+void averagePackings(flowCurve& c)
+{
+    if (c.packings.size() != c.size())
+    {
+        c.packings.assign(c.size(), 1);
+    }
+    flowCurve m;
+    m.phi = c.phi;
+    auto mean = [](const std::vector<double>& v, std::size_t i, std::size_t j)
+    {
+        double s = 0;
+        for (std::size_t k = i; k < j; ++k)
+        {
+            s += v[k];
+        }
+        return s/(j - i);
+    };
+    // The larger of the scatter between the packings and their own errors
+    auto error = [&]
+    (
+        const std::vector<double>& v,
+        const std::vector<double>& err,
+        std::size_t i,
+        std::size_t j
+    )
+    {
+        const double n = j - i;
+        const double a = mean(v, i, j);
+        double ss = 0, ee = 0;
+        for (std::size_t k = i; k < j; ++k)
+        {
+            ss += (v[k] - a)*(v[k] - a);
+            ee += err[k]*err[k];
+        }
+        const double between = n > 1 ? std::sqrt(ss/(n - 1)/n) : 0;
+        return std::max(between, std::sqrt(ee)/n);
+    };
+    for (std::size_t i = 0; i < c.size();)
+    {
+        std::size_t j = i + 1;
+        while (j < c.size() && same(c.gammaDot[j], c.gammaDot[i]))
+        {
+            ++j;
+        }
+        m.gammaDot.push_back(c.gammaDot[i]);
+        m.tau.push_back(mean(c.tau, i, j));
+        m.tauErr.push_back(j - i > 1 ? error(c.tau, c.tauErr, i, j) : c.tauErr[i]);
+        m.etaR.push_back(mean(c.etaR, i, j));
+        m.etaRErr.push_back
+        (
+            j - i > 1 ? error(c.etaR, c.etaRErr, i, j) : c.etaRErr[i]
+        );
+        if (!c.Cmax.empty())
+        {
+            m.Cmax.push_back(mean(c.Cmax, i, j));
+        }
+        double n = 0;
+        for (std::size_t k = i; k < j; ++k)
+        {
+            n += c.packings[k];
+        }
+        m.packings.push_back(n);
+        i = j;
+    }
+    c = std::move(m);
+}
+
+
 std::string number(const double v)
 {
     std::ostringstream os;
@@ -154,6 +224,8 @@ Foam::suspensionAnalysis::studySeries::studySeries
         permute(c.etaR);
         permute(c.etaRErr);
         permute(c.Cmax);
+        permute(c.packings);
+        averagePackings(c);
     }
 }
 
@@ -288,6 +360,20 @@ std::size_t Foam::suspensionAnalysis::studySeries::nPoints() const
     for (const flowCurve& c : curves_)
     {
         n += c.size();
+    }
+    return n;
+}
+
+
+std::size_t Foam::suspensionAnalysis::studySeries::nAveraged() const
+{
+    std::size_t n = 0;
+    for (const flowCurve& c : curves_)
+    {
+        for (const double p : c.packings)
+        {
+            n += p > 1;
+        }
     }
     return n;
 }

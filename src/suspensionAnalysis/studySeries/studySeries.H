@@ -16,6 +16,15 @@ Description
     group and the parameter that differs ("viscosity-eta_f0.206"). A
     group of one parameter set gives one series named after the group.
 
+    Rows of the same phi and gammaDot (other packings: seeds) are averaged
+    into one point. Its standard error is the larger of two: the scatter
+    between the packings (their standard deviation over sqrt(n)) and the
+    runs' own block errors combined (sqrt(sum err^2)/n). In a small box the
+    first dominates in the dense regime, and a fit weighted by the block
+    errors alone would take one packing's eta_r as exact; the second keeps
+    two packings that agree by chance from claiming more than each run
+    measured.
+
     Columns used: group phi gammaDot tau tau_err eta_r eta_r_err mu muP
     Dmax status, and C_max when present; any others are ignored.
 
@@ -68,7 +77,8 @@ public:
 
     // Constructors
 
-        //- From flow curves (sorted here by phi, each by gammaDot)
+        //- From flow curves (sorted here by phi, each by gammaDot, with
+        //  the points of the same phi and gammaDot averaged)
         studySeries
         (
             const std::string& name,
@@ -131,6 +141,9 @@ public:
 
         //- Number of points over all curves
         std::size_t nPoints() const;
+
+        //- Number of points that average several packings
+        std::size_t nAveraged() const;
 
         //- Rows of the group skipped (status not ok)
         std::size_t skipped() const

@@ -5,13 +5,15 @@
 Description
     The results table: columns by name, tolerance of extra columns and of
     anything in rows that are not ok, errors that name the file, the line
-    and the column; the split of a group into series by parameter set.
+    and the column; the split of a group into series by parameter set;
+    the packings of a point averaged.
 
 \*---------------------------------------------------------------------------*/
 
 #include "resultsTable.H"
 #include "studySeries.H"
 #include <gtest/gtest.h>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -159,6 +161,52 @@ TEST(StudySeries, GroupsSplitByParameterSet)
 
     EXPECT_NE(errorOf([&]() { studySeries::read(t, "none"); }).find("'none'"),
         std::string::npos);
+}
+
+
+TEST(StudySeries, PackingsOfAPointAreAveraged)
+{
+    std::istringstream is
+    (
+        "# group phi gammaDot Dmax mu muP seed eta_r eta_r_err tau tau_err"
+        " C_max status\n"
+        "base 0.58 100 7e-5 0.02 0.5 1 10 0.1 20 0.2 0.90 ok\n"
+        "base 0.58 330 7e-5 0.02 0.5 1  9 0.1 60 0.6 0.80 ok\n"
+        "base 0.58 100 7e-5 0.02 0.5 2 14 0.1 28 0.2 0.96 ok\n"
+        "base 0.58 100 7e-5 0.02 0.5 3 12 0.1 24 0.2 0.99 ok\n"
+        "base 0.58 330 7e-5 0.02 0.5 2 nan nan nan nan nan failed\n"
+        "base 0.60 100 7e-5 0.02 0.5 1  5 0.5 10 1.0 0.99 ok\n"
+        "base 0.60 100 7e-5 0.02 0.5 2  5 0.5 10 1.0 0.98 ok\n"
+    );
+    const resultsTable t(is, "results.dat");
+    const std::vector<studySeries> s = studySeries::read(t, "base");
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_EQ(s[0].nPoints(), 3u);
+    EXPECT_EQ(s[0].nAveraged(), 2u);
+    EXPECT_EQ(s[0].skipped(), 1u);
+
+    // Three packings that scatter: the error is their standard error
+    const flowCurve& c = s[0].curves()[0];
+    ASSERT_EQ(c.size(), 2u);
+    EXPECT_DOUBLE_EQ(c.gammaDot[0], 100);
+    EXPECT_DOUBLE_EQ(c.packings[0], 3);
+    EXPECT_DOUBLE_EQ(c.etaR[0], 12);
+    EXPECT_NEAR(c.etaRErr[0], 2/std::sqrt(3.0), 1e-12);
+    EXPECT_DOUBLE_EQ(c.tau[0], 24);
+    EXPECT_NEAR(c.tauErr[0], 4/std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR(c.Cmax[0], (0.90 + 0.96 + 0.99)/3, 1e-12);
+
+    // One packing: as measured
+    EXPECT_DOUBLE_EQ(c.packings[1], 1);
+    EXPECT_DOUBLE_EQ(c.etaR[1], 9);
+    EXPECT_DOUBLE_EQ(c.tauErr[1], 0.6);
+
+    // Two packings that agree: no smaller than their own errors combined
+    const flowCurve& d = s[0].curves()[1];
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_DOUBLE_EQ(d.etaR[0], 5);
+    EXPECT_NEAR(d.etaRErr[0], std::sqrt(0.5)/2, 1e-12);
+    EXPECT_NEAR(d.tauErr[0], std::sqrt(2.0)/2, 1e-12);
 }
 
 
