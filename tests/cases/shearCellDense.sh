@@ -7,7 +7,8 @@
 # lattice steps) the fluid's density at the contacts strays by up to 0.3
 # and the watchdog stops such runs (doc/stability.md): that tau is refused
 # before anything runs, with the measurement and a tau that works; so is
-# a solid fraction above the densest measured, 0.60.
+# a solid fraction above the densest measured, 0.60, and a slow mapped
+# point whose contacts need more cells per diameter (as many as it says).
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -32,6 +33,26 @@ checkGrep base/log.tau08 "entry 'tau'" "the refusal names the entry"
 setEntry $d phi 0.62
 (cd base && shearCellSetup > log.phi062 2>&1) && fail "phi 0.62 was accepted"
 checkGrep base/log.phi062 "above 0.6, the densest solid fraction measured" "phi 0.62 refused"
+
+# A slow point, mapped, whose contacts would need tau below tauMin: refused
+# with the cells per diameter that resolve them, which then work
+setEntry $d phi 0.60
+setEntry $d gammaDot 10
+setEntry $d lattice "{ tau auto; tauMin 0.506; }"
+setEntry $d similarity "{ Re 0.3; phiMax 0.6; }"
+(cd base && shearCellSetup > log.slow 2>&1) && fail "phi 0.60 at 10 1/s, 8 cells per D_p, was accepted"
+checkGrep base/log.slow "gives a lattice step of t_c/5.8" "the slow dense point refused on the contact time"
+n=$(sed -n 's/.*use cellsPerDiameter \([0-9]*\) or more.*/\1/p' base/log.slow)
+[ -n "$n" ] || fail "the refusal names no cellsPerDiameter: $(grep -A2 FATAL base/log.slow)"
+grep -q 'or lattice { tauMin 0.506; }' base/log.slow && fail "the refusal suggests the tauMin already set"
+setEntry $d cellsPerDiameter "$n"
+(cd base && shearCellSetup > log.slowFixed 2>&1) \
+    || fail "cellsPerDiameter $n, as the refusal says, was refused too: $(grep -A2 FATAL base/log.slowFixed)"
+note "ok: phi 0.60 at 10 1/s refused at 8 cells per D_p, accepted at $n as the message says"
+setEntry $d cellsPerDiameter 8
+setEntry $d gammaDot 1056
+removeEntry $d similarity
+removeEntry $d lattice/tauMin
 
 # The set-up's own choice
 setEntry $d phi 0.60

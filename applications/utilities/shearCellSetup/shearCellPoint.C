@@ -190,6 +190,14 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
                 "dense: at most " + Foam::name(denseTauMax) + " from phi "
               + Foam::name(densePhi);
         }
+        // (suggested only where it is not already the setting)
+        const std::string lowerTauMin
+        (
+            tauMin > 0.506
+          ? ", or lattice { tauMin 0.506; } (TRT was measured accurate and"
+            " stable down to tau 0.506)"
+          : ""
+        );
         if (tau < tauMin && tauC < tauMa)
         {
             OStringStream os;
@@ -199,10 +207,11 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
                 << " s, the stiffest contact): tau " << tauC << " would,"
                 << " below the stable and accurate range." << nl
                 << "    Dense frictional packings need their contacts"
-                << " resolved in time (doc/stability.md): use more"
-                << " cellsPerDiameter (tau - 1/2 ~ n^2), a higher mu, or"
-                << " lattice { tauMin 0.506; } (TRT was measured accurate"
-                << " and stable down to tau 0.506)";
+                << " resolved in time (doc/stability.md): use"
+                << " cellsPerDiameter "
+                << ceil(cellsPerDiameter*sqrt((tauMin - 0.5)/(tauC - 0.5)))
+                << " or more (tau - 1/2 ~ n^2), or a higher mu"
+                << lowerTauMin.c_str();
             inputChecks::fatal(dict, "phi", os.str());
         }
         if (tau < tauMin)
@@ -216,9 +225,10 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
                 << " range)." << nl
                 << "    The lattice Mach number is (tau - 1/2) Re_p"
                 << " box_z/(2 sqrt(3) n) for n cells per diameter: use"
-                << " more cellsPerDiameter (Ma ~ 1/n), a lower gammaDot,"
-                << " a higher mu, or lattice { tauMin 0.506; } (TRT was"
-                << " measured accurate and stable down to tau 0.506)";
+                << " cellsPerDiameter "
+                << ceil(cellsPerDiameter*MachAt(tauMin)/MaMax)
+                << " or more (Ma ~ 1/n), a lower gammaDot, or a higher mu"
+                << lowerTauMin.c_str();
             inputChecks::fatal(dict, "gammaDot", os.str());
         }
     }
