@@ -105,6 +105,7 @@ void averagePackings(flowCurve& c)
         return s/(j - i);
     };
     // The larger of the scatter between the packings and their own errors
+    // (one packing: its own error)
     auto error = [&]
     (
         const std::vector<double>& v,
@@ -133,12 +134,9 @@ void averagePackings(flowCurve& c)
         }
         m.gammaDot.push_back(c.gammaDot[i]);
         m.tau.push_back(mean(c.tau, i, j));
-        m.tauErr.push_back(j - i > 1 ? error(c.tau, c.tauErr, i, j) : c.tauErr[i]);
+        m.tauErr.push_back(error(c.tau, c.tauErr, i, j));
         m.etaR.push_back(mean(c.etaR, i, j));
-        m.etaRErr.push_back
-        (
-            j - i > 1 ? error(c.etaR, c.etaRErr, i, j) : c.etaRErr[i]
-        );
+        m.etaRErr.push_back(error(c.etaR, c.etaRErr, i, j));
         if (!c.Cmax.empty())
         {
             m.Cmax.push_back(mean(c.Cmax, i, j));
