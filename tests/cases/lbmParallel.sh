@@ -142,6 +142,33 @@ t1=$(ls sig/processor1 | grep -v '^0$' | sort -g | tail -1)
     || fail "no state at the interrupted time $t0"
 note "ok: both processes wrote their state at t = $t0 and stopped"
 
+# SIGTERM to the second process alone (as when mpirun's forwarding reaches
+# it first): the master, which caught nothing, reports it and both stop at
+# one written time
+rm -rf sig1; mkdir sig1; cp -r sig/system sig/constant sig1/
+OMP_NUM_THREADS=1 mpirun -np 2 --oversubscribe lbmDemFoam -case sig1 -parallel > sig1/log.lbmDemFoam 2>&1 &
+pid=$!
+for i in $(seq 100)
+do
+    grep -q "^Starting time loop" sig1/log.lbmDemFoam 2>/dev/null && break
+    sleep 0.1
+done
+sleep 1
+rank1=
+for c in $(pgrep -P $pid)
+do
+    tr '\0' '\n' < /proc/$c/environ 2>/dev/null | grep -qx 'OMPI_COMM_WORLD_RANK=1' && rank1=$c
+done
+[ -n "$rank1" ] || { kill -TERM $pid; wait $pid; fail "no process of rank 1 among mpirun's children"; }
+kill -TERM $rank1
+wait $pid || fail "the run stopped by a signal to rank 1 exited with an error: $(tail -5 sig1/log.lbmDemFoam)"
+checkGrep sig1/log.lbmDemFoam "Signal 15 caught: writing the current state and stopping" "SIGTERM to rank 1 reported by the master"
+t0=$(ls sig1/processor0 | grep -v '^0$' | sort -g | tail -1)
+t1=$(ls sig1/processor1 | grep -v '^0$' | sort -g | tail -1)
+[ -n "$t0" ] && [ "$t0" = "$t1" ] && [ -f sig1/processor0/$t0/uniform/complete ] \
+    || fail "after a signal to rank 1 the processes wrote '$t0' and '$t1'"
+note "ok: a signal to rank 1 alone stopped both at t = $t0"
+
 # -postProcess in parallel: the wall stress of the latest time, as serial
 lbmDemFoam -case ser -postProcess -latestTime > ser/log.postProcess 2>&1 \
     || fail "serial -postProcess failed"

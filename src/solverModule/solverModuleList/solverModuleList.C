@@ -422,14 +422,24 @@ void Foam::solverModuleList::stopAtLastGoodState(const string& message)
 void Foam::solverModuleList::write()
 {
     // In a parallel run every process stops at the same step (mpirun
-    // passes the signal on to each, not at the same instant)
-    bool stop = interrupted();
+    // passes the signal on to each, not at the same instant): the signal
+    // one process caught is reported by the master, which may not have
+    // caught it yet
+    label sig = interruptSignal;
     if (Pstream::parRun())
     {
-        reduce(stop, orOp<bool>());
+        reduce(sig, maxOp<label>());
     }
-    if (stop)
+    if (sig)
     {
+        static bool reported = false;
+        if (!reported)
+        {
+            Info<< nl << "Signal " << sig
+                << " caught: writing the current state and stopping"
+                << nl << endl;
+            reported = true;
+        }
         runTime_.writeAndEnd();
     }
     else
@@ -545,24 +555,6 @@ void Foam::solverModuleList::report() const
     {
         printProgress();
     }
-}
-
-
-bool Foam::solverModuleList::interrupted()
-{
-    if (interruptSignal)
-    {
-        static bool reported = false;
-        if (!reported)
-        {
-            Info<< nl << "Signal " << int(interruptSignal)
-                << " caught: writing the current state and stopping"
-                << nl << endl;
-            reported = true;
-        }
-        return true;
-    }
-    return false;
 }
 
 

@@ -151,8 +151,9 @@ public:
         //- Advance every module by one step (runTime already moved)
         void evolve();
 
-        //- Write at write times (and write and end once interrupted), each
-        //  time directory marked complete once every module has written
+        //- Write at write times, and write and end once any process caught
+        //  SIGINT or SIGTERM (a second signal stops at once); each time
+        //  directory marked complete once every module has written
         void write();
 
         //- Print a progress line every reportInterval steps and at the end
@@ -161,10 +162,6 @@ public:
         //- Finish every module (after the last step), writing the end
         //  time if the last step was not a write time
         void end();
-
-        //- True once SIGINT or SIGTERM arrived: the host writes the
-        //  current state and stops (a second signal stops at once)
-        static bool interrupted();
 
         //- The modules
         const PtrList<solverModule>& modules() const
