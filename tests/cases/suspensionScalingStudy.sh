@@ -3,9 +3,12 @@
 # suspensionScaling -study on a synthetic results table (known phi_d,
 # beta_eta = 1.434, beta_tau = 1.476; writeSyntheticStudy): the three
 # result lines of a group in their exact form and last, the true values
-# within their intervals, the tables and figures of every series and of
-# the study written, the series of a group split by parameter set, and a
-# table without a needed column refused with the file and the column.
+# within their intervals, with phi_d from the curvature and (-phiD
+# divergence) from the divergence of 1/eta_r below it, each named; the
+# tables and figures of every series and of the study written, the series
+# of a group split by parameter set, and an unknown -phiD method and a
+# table without a needed column refused, the latter with the file and the
+# column.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -35,8 +38,33 @@ grep -q "collapse quality" log.base || fail "no collapse quality: $(cat log.base
 grep -q "C_max at phi_d" log.base || fail "no C_max at phi_d"
 grep -q "1 rows of the group not ok" log.base || fail "the skipped row is not reported"
 
+grep -q "^Estimator of phi_d: the curvature's sign change" log.base \
+    || fail "the estimator of phi_d is not named: $(grep -A1 '^Estimator' log.base)"
+grep -q "^phi_d 0.5.* # from the curvature$" base/base/transition.dat \
+    || fail "transition.dat does not name the curvature: $(grep '^phi_d' base/base/transition.dat)"
+
+# phi_d from the divergence of 1/eta_r below it: named, the truth within
+suspensionScaling -study results.dat -group base -output div -phiD divergence > log.div 2>&1 \
+    || fail "suspensionScaling -phiD divergence failed: $(tail -5 log.div)"
+tail -3 log.div > last3
+grep -q "^Estimator of phi_d: the divergence of 1/eta_r below it" log.div \
+    || fail "the divergence is not named: $(grep -A1 '^Estimator' log.div)"
+within phi_d 0.505
+within beta_eta 1.434
+within beta_tau 1.476
+awk '$1 == "phi_d_divergence" && $2 > 0.49 && $2 < 0.52 { ok = 1 } END { exit !ok }' \
+    div/base/transition.dat || fail "no phi_d_divergence in transition.dat"
+[ "$(grep -v '^#' div/series.dat | awk '{ print $NF }')" = divergence ] \
+    || fail "series.dat does not name the divergence"
+if suspensionScaling -study results.dat -group base -output div -phiD slope > log.bad 2>&1
+then
+    fail "-phiD slope was accepted"
+fi
+grep -q "Unknown -phiD method 'slope': use automatic" log.bad \
+    || fail "the refusal of -phiD slope does not list the methods: $(grep -A2 FATAL log.bad)"
+
 for f in flowCurves herschelBulkley herschelBulkleyCurves curvature curvatureFits \
-    transition exponents collapse collapse-master clusters
+    transition exponents collapse collapse-master clusters divergence
 do
     [ -s "base/base/$f.dat" ] || fail "no base/base/$f.dat"
 done
@@ -55,7 +83,7 @@ done
 
 if command -v gnuplot > /dev/null
 then
-    for f in stress viscosity inverseViscosity curvature exponents collapse clusters
+    for f in stress viscosity inverseViscosity curvature divergence exponents collapse clusters
     do
         [ -s "analysis/base/$f.png" ] || fail "no analysis/base/$f.png"
     done

@@ -95,7 +95,7 @@ std::string seriesLine(const studyAnalysis& a)
     std::string line =
         s.name() + " " + s.group() + " " + num(s.etaF()) + " " + num(s.muP())
       + " " + num(s.Dp());
-    line += a.found() ? triple(a.transition().phiD()) : nan3;
+    line += a.found() ? triple(a.phiD()) : nan3;
     line += a.found() && a.exponents().eta().found
         ? triple(a.exponents().eta().beta) : nan3;
     line += a.found() && a.exponents().tau().found
@@ -103,6 +103,8 @@ std::string seriesLine(const studyAnalysis& a)
     line += a.collapsed() ? " " + num(a.collapse().quality()) : " NaN";
     line += a.clusters() && a.clusters()->found()
         ? triple(a.clusters()->atPhiD()) : nan3;
+    line += " ";
+    line += a.found() ? studyAnalysis::name(a.phiDFrom()) : "none";
     return line;
 }
 
@@ -238,16 +240,38 @@ void Foam::studyReport::writeTransition
         << s.etaF() << " mu_p " << s.muP() << " D_p " << s.Dp() << '\n'
         << "# quantity value low high (95 %) [fit_low fit_high prefactor"
         << " n_points]\n";
-    if (!t.found())
+    // Both estimates of phi_d, then the one used
+    if (t.found())
     {
-        os  << "phi_d NaN NaN NaN  # " << t.note() << '\n';
+        os  << "phi_d_curvature " << t.phiD().value << ' ' << t.phiD().low
+            << ' ' << t.phiD().high
+            << (t.note().empty() ? "" : "  # " + t.note()) << '\n'
+            << "phi_before " << t.phiBefore() << '\n'
+            << "phi_after " << t.phiAfter() << '\n';
+    }
+    else
+    {
+        os  << "phi_d_curvature NaN NaN NaN  # " << t.note() << '\n';
+    }
+    const viscosityDivergence& dv = a.divergence();
+    if (dv.found())
+    {
+        os  << "phi_d_divergence " << dv.phiD().value << ' ' << dv.phiD().low
+            << ' ' << dv.phiD().high << "  # " << dv.note() << '\n';
+    }
+    else
+    {
+        os  << "phi_d_divergence NaN NaN NaN  # " << dv.note() << '\n';
+    }
+    writeDivergence(dv, dir);
+    if (!a.found())
+    {
+        os  << "phi_d NaN NaN NaN  # not found " << a.notFound() << '\n';
         return;
     }
-    const estimate& pd = t.phiD();
+    const estimate& pd = a.phiD();
     os  << "phi_d " << pd.value << ' ' << pd.low << ' ' << pd.high
-        << (t.note().empty() ? "" : "  # " + t.note()) << '\n'
-        << "phi_before " << t.phiBefore() << '\n'
-        << "phi_after " << t.phiAfter() << '\n';
+        << "  # from the " << studyAnalysis::name(a.phiDFrom()) << '\n';
 
     const criticalExponents& e = a.exponents();
     outFile pts(dir/"exponents.dat");
@@ -302,6 +326,30 @@ void Foam::studyReport::writeTransition
             os  << "C_max_phi_d " << cf.atPhiD().value << ' '
                 << cf.atPhiD().low << ' ' << cf.atPhiD().high << '\n';
         }
+    }
+}
+
+
+void Foam::studyReport::writeDivergence
+(
+    const viscosityDivergence& dv,
+    const fileName& dir
+)
+{
+    outFile os(dir/"divergence.dat");
+    os  << "# phi_d from 1/eta_r = A (phi_d - phi)^beta below it: index 0"
+        << " the points (1/eta_r at the lowest rate), index 1 the chi^2"
+        << " profile (95 % where chi2 <= " << dv.threshold() << ")\n"
+        << "# phi value ln_err used\n";
+    for (const criticalExponents::point& p : dv.points())
+    {
+        os  << p.phi << ' ' << p.value << ' ' << p.lnErr << ' ' << p.used
+            << '\n';
+    }
+    os  << "\n\n# phi_d chi2\n";
+    for (const auto& p : dv.profile())
+    {
+        os  << p.first << ' ' << p.second << '\n';
     }
 }
 
@@ -411,6 +459,47 @@ void Foam::studyReport::writeFlowPlots
 }
 
 
+void Foam::studyReport::writeDivergencePlot
+(
+    const studyAnalysis& a,
+    const fileName& dir,
+    const std::string& band
+) const
+{
+    const viscosityDivergence& dv = a.divergence();
+    if (dv.points().empty())
+    {
+        return;
+    }
+    outFile os(dir/"divergence.gp");
+    os  << preamble("divergence.png", "1100,480")
+        << "set multiplot layout 1,2 title \"" << a.series().name()
+        << ": phi_d from the divergence of 1/eta_r"
+        << (dv.found() ? " at " + withInterval(dv.phiD()) : ": not found")
+        << "\"\n" << band << "unset label 1\nset logscale y\n"
+        << "set xlabel \"solid fraction phi\"\n"
+        << "set ylabel \"1/eta_r at the lowest rate\"\n"
+        << "plot \"divergence.dat\" index 0 u 1:($4 > 0 ? $2 : 1/0):"
+        << "($2*$3) w yerrorbars pt 7 t \"on the plateau\", \"\" index 0"
+        << " u 1:($4 > 0 ? 1/0 : $2) pt 6 t \"not used\"";
+    if (dv.found())
+    {
+        os  << ", [:" << dv.phiD().value << "] " << dv.prefactor() << "*("
+            << dv.phiD().value << " - x)**" << dv.beta()
+            << " w l lw 2 t \"A (phi_d - phi)^{" << num(dv.beta(), 3)
+            << "}\"";
+    }
+    os  << "\nunset logscale y\nunset object 1\nunset arrow 1\n"
+        << "set xlabel \"phi_d\"\nset ylabel \"chi^2\"\n"
+        << "set logscale y\n"
+        << "plot \"divergence.dat\" index 1 u 1:2 w l lw 2 t \"chi^2\", "
+        << dv.threshold() << " w l dt 2 t \"95 %\"\n"
+        << "unset multiplot\n";
+    os.close();
+    plot(dir, "divergence.gp");
+}
+
+
 void Foam::studyReport::writeTransitionPlots
 (
     const studyAnalysis& a,
@@ -420,17 +509,19 @@ void Foam::studyReport::writeTransitionPlots
     const jammingTransition& t = a.transition();
     const std::string name = a.series().name();
     std::string band;
-    if (t.found())
+    if (a.found())
     {
-        const estimate& pd = t.phiD();
+        const estimate& pd = a.phiD();
         band =
             "set object 1 rect from " + num(pd.low) + ", graph 0 to "
           + num(pd.high) + ", graph 1 fc rgb \"#dddddd\" fs solid behind\n"
             "set arrow 1 from " + num(pd.value) + ", graph 0 to "
           + num(pd.value) + ", graph 1 nohead lw 2 lc rgb \"black\"\n"
-            "set label 1 \"phi_d " + withInterval(pd) + "\" at graph 0.02,"
+            "set label 1 \"phi_d " + withInterval(pd) + " ("
+          + studyAnalysis::name(a.phiDFrom()) + ")\" at graph 0.02,"
             " graph 0.95\n";
     }
+    writeDivergencePlot(a, dir, band);
 
     outFile cu(dir/"curvature.gp");
     cu  << preamble("curvature.png", "800,520") << band
@@ -609,7 +700,8 @@ void Foam::studyReport::writeStudy() const
     os  << "# One line per series; intervals 95 %; NaN: not found\n"
         << "# series group eta_f mu_p D_p phi_d phi_d_low phi_d_high"
         << " beta_eta beta_eta_low beta_eta_high beta_tau beta_tau_low"
-        << " beta_tau_high quality C_max_phi_d C_max_low C_max_high\n";
+        << " beta_tau_high quality C_max_phi_d C_max_low C_max_high"
+        << " phi_d_from\n";
     for (const auto& a : analyses_)
     {
         os  << seriesLine(*a) << '\n';
@@ -686,14 +778,28 @@ void Foam::studyReport::print(const studyAnalysis& a) const
             << " phi (see herschelBulkley.dat)" << nl;
     }
     const jammingTransition& t = a.transition();
-    if (!t.found())
+    const viscosityDivergence& dv = a.divergence();
+    if (!a.found())
     {
-        Info<< "phi_d not found: " << t.note().c_str() << nl;
+        Info<< "phi_d not found " << a.notFound().c_str() << nl;
         return;
     }
-    if (!t.note().empty())
+    if (a.phiDFrom() == studyAnalysis::phiDMethod::curvature)
     {
-        Info<< "phi_d: " << t.note().c_str() << nl;
+        Info<< "Estimator of phi_d: the curvature's sign change"
+            << (t.note().empty() ? "" : " (" + t.note() + ")").c_str() << nl
+            << "    (the divergence of 1/eta_r: "
+            << (dv.found() ? withInterval(dv.phiD()) + " from " : "").c_str()
+            << dv.note().c_str() << ")" << nl;
+    }
+    else
+    {
+        Info<< "Estimator of phi_d: the divergence of 1/eta_r below it ("
+            << dv.note().c_str() << "; beta " << num(dv.beta(), 4).c_str()
+            << " at phi_d)" << nl;
+        Info<< "    (the curvature: "
+            << (t.found() ? withInterval(t.phiD()) + ", not used: " : "").c_str()
+            << t.note().c_str() << ")" << nl;
     }
     if (a.collapsed())
     {
@@ -710,7 +816,7 @@ void Foam::studyReport::print(const studyAnalysis& a) const
     }
 
     // The three lines a script greps, last
-    Info<< "phi_d " << withInterval(t.phiD()).c_str() << nl;
+    Info<< "phi_d " << withInterval(a.phiD()).c_str() << nl;
     for (const criticalExponents::powerLaw* law :
         {&a.exponents().eta(), &a.exponents().tau()})
     {
@@ -734,7 +840,8 @@ Foam::studyReport::studyReport
 (
     const resultsTable& table,
     const fileName& dir,
-    const std::string& group
+    const std::string& group,
+    const studyAnalysis::options& opts
 )
 :
     dir_(dir),
@@ -757,7 +864,7 @@ Foam::studyReport::studyReport
     {
         for (const studySeries& s : studySeries::read(table, g))
         {
-            analyses_.emplace_back(new studyAnalysis(s));
+            analyses_.emplace_back(new studyAnalysis(s, opts));
         }
     }
 }

@@ -18,8 +18,11 @@ Description
     herschelBulkleyCurves.dat   the fitted tau(gammaDot), one block per phi
     curvature.dat           a b c c_err bend bend_err slope_low per phi
     curvatureFits.dat       the quadratics, inv_eta_r(tau), one block per phi
-    transition.dat          phi_d, beta_eta, beta_tau (95 % intervals),
+    transition.dat          phi_d of both estimators and the one used,
+                            beta_eta, beta_tau (95 % intervals),
                             prefactors, collapse quality, C_max at phi_d
+    divergence.dat          1/eta_r at the lowest rate per phi (used or
+                            not), and chi^2 against phi_d
     exponents.dat           the points of the two power laws
     collapse.dat            X Y per point, below (index 0), above (index 1)
     collapse-master.dat     the master curves, below and above
@@ -28,13 +31,16 @@ Description
     viscosity.png           eta_r - gammaDot
     inverseViscosity.png    eta_r^-1 - tau, log-log, with the quadratics
     curvature.png           the bend against phi and phi_d
+    divergence.png          1/eta_r - phi with A (phi_d - phi)^beta, and
+                            chi^2 - phi_d
     exponents.png           the power laws about phi_d
     collapse.png            both branches and their master curves
     clusters.png            C_max - phi, with phi_d
     \endverbatim
     and into <dir>: series.dat (one line per series: parameters, phi_d,
-    exponents, quality, C_max at phi_d), collapseAll.dat/png (every series
-    about its own phi_d, with common exponents, the series' weighted by
+    exponents, quality, C_max at phi_d, and the estimator of phi_d),
+    collapseAll.dat/png (every series about its own phi_d, with common
+    exponents, the series' weighted by
     the widths of their intervals: per-series exponents scatter by their
     noise and would spread the curves apart; X divided by D_p when the
     series differ in D_p), <group>-collapse.dat/png for a group of several
@@ -105,6 +111,13 @@ class studyReport
             const fileName& dir
         ) const;
 
+        //- Per series: the points and chi^2 profile of the divergence
+        static void writeDivergence
+        (
+            const suspensionAnalysis::viscosityDivergence& dv,
+            const fileName& dir
+        );
+
         //- Scaled points and master curves of a collapse
         static void writeCollapse
         (
@@ -124,6 +137,15 @@ class studyReport
         (
             const suspensionAnalysis::studyAnalysis& a,
             const fileName& dir
+        ) const;
+
+        //- Per series: the divergence's points, fit and chi^2 profile,
+        //  with the band of the phi_d used
+        void writeDivergencePlot
+        (
+            const suspensionAnalysis::studyAnalysis& a,
+            const fileName& dir,
+            const std::string& band
         ) const;
 
         //- A collapse figure (stem.dat, stem-master.dat -> stem.png)
@@ -163,7 +185,8 @@ public:
         (
             const suspensionAnalysis::resultsTable& table,
             const fileName& dir,
-            const std::string& group
+            const std::string& group,
+            const suspensionAnalysis::studyAnalysis::options& opts
         );
 
 

@@ -25,13 +25,17 @@ Description
         column of a time series (.dat), from time t0 on, by block averages
         (10 blocks), printing "mean <m> stderr <s> samples <n>".
 
-    -study <results.dat> [-output dir] [-group name]: the analysis of the
-        study (libsuspensionAnalysis, doc/study.md "The analysis") on the
-        results table of a sweep (columns named by a comment line before
-        the rows; rows whose status is not ok skipped). Per series (a
-        group's rows of one eta_f, mu_p, D_p): Herschel-Bulkley fits per
-        phi, phi_d from the sign change of the curvature of ln(1/eta_r) in
-        ln tau, beta_eta and beta_tau about it, the collapse onto two
+    -study <results.dat> [-output dir] [-group name] [-phiD method]: the
+        analysis of the study (libsuspensionAnalysis, doc/study.md "The
+        analysis") on the results table of a sweep (columns named by a
+        comment line before the rows; rows whose status is not ok
+        skipped). Per series (a group's rows of one eta_f, mu_p, D_p):
+        Herschel-Bulkley fits per phi; phi_d from the sign change of the
+        curvature of ln(1/eta_r) in ln tau, and from the divergence of the
+        plateau 1/eta_r below it; beta_eta and beta_tau about the phi_d
+        that -phiD picks (automatic, the default: the curvature's, else
+        the divergence's; curvature; divergence), the divergence fitted
+        from phi -divergenceFrom on (default: all); the collapse onto two
         master curves and C_max against phi. Writes tables (.dat), gnuplot
         scripts and PNGs into dir (default analysis/, one directory per
         series; see studyReport.H) and prints per series, last,
@@ -47,6 +51,7 @@ Usage
     \b suspensionScaling -einstein <table>
     \b suspensionScaling -series <file> -column <n> [-from <t0>]
     \b suspensionScaling -study <results.dat> [-output <dir>] [-group <name>]
+        [-phiD automatic|curvature|divergence] [-divergenceFrom <phi>]
 
 \*---------------------------------------------------------------------------*/
 
@@ -186,6 +191,25 @@ void series(const fileName& file, const label column, const scalar from)
         << std::sqrt(var/nBlocks) << " samples " << nBlocks*m << nl;
 }
 
+//- The -phiD option's method
+suspensionAnalysis::studyAnalysis::phiDMethod phiDMethod(const word& w)
+{
+    using method = suspensionAnalysis::studyAnalysis::phiDMethod;
+    for (const method m :
+        {method::automatic, method::curvature, method::divergence})
+    {
+        if (w == suspensionAnalysis::studyAnalysis::name(m))
+        {
+            return m;
+        }
+    }
+    FatalErrorInFunction
+        << "Unknown -phiD method '" << w << "': use automatic (the"
+        << " curvature's sign change, else the divergence of 1/eta_r),"
+        << " curvature or divergence" << exit(FatalError);
+    return method::automatic;
+}
+
 } // End anonymous namespace
 
 
@@ -202,6 +226,17 @@ int main(int argc, char *argv[])
     argList::addOption("study", "results", "Analysis of a results table");
     argList::addOption("output", "dir", "Directory of -study (analysis)");
     argList::addOption("group", "name", "Only this group of -study");
+    argList::addOption
+    (
+        "phiD", "method",
+        "phi_d of -study from: automatic (curvature, else divergence),"
+        " curvature or divergence"
+    );
+    argList::addOption
+    (
+        "divergenceFrom", "phi",
+        "The divergence's fit of -study from this phi on (default: all)"
+    );
     argList args(argc, argv, false, false, false);
 
     if (args.found("einstein"))
@@ -219,6 +254,11 @@ int main(int argc, char *argv[])
     }
     else if (args.found("study"))
     {
+        suspensionAnalysis::studyAnalysis::options opts;
+        opts.phiDFrom =
+            phiDMethod(args.getOrDefault<word>("phiD", "automatic"));
+        opts.divergenceFrom = args.getOrDefault<scalar>("divergenceFrom", 0);
+
         // The library reports bad input as std::runtime_error
         try
         {
@@ -230,7 +270,8 @@ int main(int argc, char *argv[])
             (
                 table,
                 args.getOrDefault<fileName>("output", "analysis"),
-                args.getOrDefault<word>("group", word::null)
+                args.getOrDefault<word>("group", word::null),
+                opts
             );
             report.write();
         }

@@ -30,7 +30,8 @@ bool Foam::suspensionAnalysis::criticalExponents::fitLine
     double& beta,
     double& halfWidth95,
     double& prefactor,
-    int& nPoints
+    int& nPoints,
+    double* chi2
 )
 {
     std::vector<double> x, y, s;
@@ -68,6 +69,10 @@ bool Foam::suspensionAnalysis::criticalExponents::fitLine
     beta = f[1];
     halfWidth95 = f.halfWidth95(1);
     prefactor = std::exp(f[0] - f[1]*x0);
+    if (chi2)
+    {
+        *chi2 = f.chi2();
+    }
     return true;
 }
 

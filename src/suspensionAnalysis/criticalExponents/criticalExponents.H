@@ -143,7 +143,8 @@ public:
         );
 
         //- A straight line ln value = ln prefactor + beta ln|phi - phiD|
-        //  through the used points on one side; false with fewer than 2
+        //  through the used points on one side; false with fewer than 2;
+        //  its chi^2 into chi2 where given
         static bool fitLine
         (
             const std::vector<point>& points,
@@ -152,7 +153,8 @@ public:
             double& beta,
             double& halfWidth95,
             double& prefactor,
-            int& nPoints
+            int& nPoints,
+            double* chi2 = nullptr
         );
 
 

@@ -179,6 +179,7 @@ Foam::suspensionAnalysis::jammingTransition::jammingTransition
     nSide_(std::max(1, nSide)),
     useBend_(useBend),
     found_(false),
+    significant_(false),
     positiveBelow_(true),
     phiBefore_(0),
     phiAfter_(0),
@@ -209,6 +210,7 @@ Foam::suspensionAnalysis::jammingTransition::jammingTransition
     if (const std::size_t i = signChange(significant))
     {
         locate(significant, i);
+        significant_ = found_;
     }
     else if (const std::size_t i = signChange(all))
     {

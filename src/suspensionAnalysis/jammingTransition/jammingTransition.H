@@ -113,6 +113,7 @@ private:
         bool useBend_;
         std::vector<curvature> curvatures_;
         bool found_;
+        bool significant_;
         bool positiveBelow_;
         estimate phiD_;
 
@@ -173,6 +174,13 @@ public:
         bool found() const
         {
             return found_;
+        }
+
+        //- Whether it was found among the curves whose |c| exceeds twice
+        //  its error (else among all: too few were significant)
+        bool significant() const
+        {
+            return significant_;
         }
 
         //- phi_d with its 95 % interval (when found)

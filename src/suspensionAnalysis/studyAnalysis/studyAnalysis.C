@@ -15,7 +15,9 @@ Foam::suspensionAnalysis::studyAnalysis::studyAnalysis
 )
 :
     series_(series),
-    transition_(series.curves(), opts.nSide, opts.useBend)
+    transition_(series.curves(), opts.nSide, opts.useBend),
+    phiDAsked_(opts.phiDFrom),
+    phiDFrom_(opts.phiDFrom)
 {
     const std::vector<flowCurve>& curves = series_.curves();
     for (const flowCurve& c : curves)
@@ -25,12 +27,38 @@ Foam::suspensionAnalysis::studyAnalysis::studyAnalysis
             herschelBulkley(c.gammaDot, c.tau, c.tauErr, opts.hb)
         );
     }
-    if (!transition_.found())
+    viscosityDivergence::options dv;
+    dv.maxPlateauSlope = opts.maxPlateauSlope;
+    dv.yieldSignificance = opts.yieldSignificance;
+    dv.phiMin = opts.divergenceFrom;
+    divergence_.reset
+    (
+        new viscosityDivergence(curves, transition_.curvatures(), fits_, dv)
+    );
+
+    // The curvature's sign change where it stands on curves whose
+    // curvature is significant; else the divergence; else the curvature's
+    // change among all curves (which noise alone can make)
+    if (phiDFrom_ == phiDMethod::automatic)
+    {
+        phiDFrom_ =
+            (transition_.significant() || !divergence_->found())
+          ? phiDMethod::curvature : phiDMethod::divergence;
+    }
+    if (phiDFrom_ == phiDMethod::curvature && transition_.found())
+    {
+        phiD_ = transition_.phiD();
+    }
+    else if (phiDFrom_ == phiDMethod::divergence && divergence_->found())
+    {
+        phiD_ = divergence_->phiD();
+    }
+    else
     {
         return;
     }
 
-    const estimate& phiD = transition_.phiD();
+    const estimate& phiD = phiD_;
     exponents_.reset
     (
         new criticalExponents
@@ -64,6 +92,35 @@ Foam::suspensionAnalysis::studyAnalysis::studyAnalysis
     {
         clusters_.reset(new clusterFraction(curves, phiD));
     }
+}
+
+
+const char* Foam::suspensionAnalysis::studyAnalysis::name
+(
+    const phiDMethod m
+)
+{
+    return m == phiDMethod::divergence ? "divergence"
+        : m == phiDMethod::curvature ? "curvature" : "automatic";
+}
+
+
+std::string Foam::suspensionAnalysis::studyAnalysis::notFound() const
+{
+    if (found())
+    {
+        return "";
+    }
+    if (phiDAsked_ == phiDMethod::curvature)
+    {
+        return "by the curvature: " + transition_.note();
+    }
+    if (phiDAsked_ == phiDMethod::divergence)
+    {
+        return "by the divergence: " + divergence_->note();
+    }
+    return "by the curvature: " + transition_.note()
+      + "; by the divergence: " + divergence_->note();
 }
 
 
@@ -106,7 +163,7 @@ Foam::suspensionAnalysis::studyAnalysis::scaling(const double Dp) const
     const criticalExponents& e = exponents();
     return scalingCollapse::scaling
     {
-        transition_.phiD().value, e.eta().beta.value, e.tau().beta.value, Dp
+        phiD_.value, e.eta().beta.value, e.tau().beta.value, Dp
     };
 }
 

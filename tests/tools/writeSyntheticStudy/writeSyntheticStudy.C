@@ -6,7 +6,8 @@ Description
     sweep runner's table, from the flow curves of the unit tests
     (tests/unit/testAnalysis/syntheticStudy.H: known phi_d, beta_eta =
     1.434, beta_tau = 1.476, 2.5 % noise):
-    - group base: eta_f 0.0206 Pa s, mu_p 0.5, D_p 7.1e-5 m, phi_d 0.505;
+    - group base: eta_f 0.0206 Pa s, mu_p 0.5, D_p 7.1e-5 m, phi_d 0.505,
+      with phi 0.2, 0.3 and 0.4 besides 0.43-0.49 below phi_d;
     - group friction: D_p 8.931e-4 m, mu_p 0.25 (phi_d 0.555) and 1.0
       (phi_d 0.455);
     - group size: D_p 8.931e-4 and 4.566e-3 m, phi_d 0.505;
@@ -74,6 +75,12 @@ int main(int argc, char** argv)
         P.phiD = spec.phiD;
         P.phiBelow = grid(spec.phiD, -0.075, -0.015);
         P.phiAbove = grid(spec.phiD, 0.015, 0.095);
+        if (spec.group == "base")
+        {
+            // Dilute points as in the reduced study: they bound the
+            // divergence of 1/eta_r
+            P.phiBelow.insert(P.phiBelow.begin(), {0.2, 0.3, 0.4});
+        }
         const std::vector<Foam::suspensionAnalysis::flowCurve> curves =
             P.curves(seed + 17*s);
         for (const auto& c : curves)

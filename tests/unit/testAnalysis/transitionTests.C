@@ -81,7 +81,11 @@ TEST(JammingTransition, NoSignChangeIsReported)
     EXPECT_NE(t.note().find("no robust sign change"), std::string::npos)
         << t.note();
 
-    const studyAnalysis a(seriesOf(P, 1));
+    // Asked for the curvature alone, the analysis finds no phi_d (by
+    // default it falls back on the divergence: divergenceTests.C)
+    studyAnalysis::options curvatureOnly;
+    curvatureOnly.phiDFrom = studyAnalysis::phiDMethod::curvature;
+    const studyAnalysis a(seriesOf(P, 1), curvatureOnly);
     EXPECT_FALSE(a.found());
     EXPECT_FALSE(a.collapsed());
 }
