@@ -9,6 +9,9 @@
 # before anything runs, with the measurement and a tau that works; so is
 # a solid fraction above the densest measured, 0.60, and a slow mapped
 # point whose contacts need more cells per diameter (as many as it says).
+# With the limit lowered to 0.1 the watchdog lets the contacts' excursions
+# pass (transientSteps), logs each and ends bitwise where the run did;
+# with transientSteps 0 it stops at the first.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -70,7 +73,8 @@ do
     [ $lub = none ] || setEntry $c/constant/couplingProperties lubrication "{ type $lub; }"
     runCase $c || fail "phi 0.60, lubrication $lub: the run failed: $(grep -m1 -A3 FATAL $c/log.lbmDemFoam)"
     log=$c/log.lbmDemFoam
-    grep -q "Watchdog" $log && fail "phi 0.60, lubrication $lub: a watchdog stopped the run"
+    grep -q "Watchdog: density\|FATAL" $log && fail "phi 0.60, lubrication $lub: a watchdog stopped the run"
+    checkGrep $log "^Watchdog: [0-9]* tolerated density excursion" "phi 0.60, lubrication $lub: the watchdog's summary"
     last=$(latestTime $c)
     end=$(foamDictionary $c/constant/shearCellValues -entry endTime -value)
     checkRange "$last" "$(awk -v e=$end 'BEGIN { print 0.999*e }')" "$(awk -v e=$end 'BEGIN { print 1.001*e }')" "phi 0.60, lubrication $lub: the last time written (strain 1)"
@@ -85,6 +89,38 @@ do
     checkRange "$eta" 100 1e5 "phi 0.60, lubrication $lub: eta_r over strain 0.5-1"
     share=$(grep -v '^#' $c/postProcessing/stress/0/stress.dat | awk -v f=$from '$1 >= f { n++; a += ($2 + $10)/2; b += ($3 + $11)/2 } END { print b/(a + b) }')
     checkRange "$share" 0.5 1 "phi 0.60, lubrication $lub: the contacts' share of the plate shear stress"
+done
+
+# The watchdog tells a contact's excursion from a runaway: with the limit
+# lowered to 0.1 the contacts' excursions of this run pass it and fall
+# back, each logged and the run ends; stopping at the first
+# (transientSteps 0) stops it
+c=lubrication_none
+for mode in tolerant strict
+do
+    t=watch_$mode
+    rm -rf $t && mkdir $t && cp -r $c/system $c/constant $t/ && cp -r base/0 $t/
+    steps=2000
+    [ $mode = strict ] && steps=0
+    echo "watchdog { maxDensityDeviation 0.1; transientSteps $steps; }" >> $t/constant/fluidProperties
+    runCase $t
+    rc=$?
+    log=$t/log.lbmDemFoam
+    if [ $mode = tolerant ]
+    then
+        [ $rc -eq 0 ] || fail "with the limit 0.1 and transientSteps 2000 the run failed: $(grep -m1 -A2 FATAL $log)"
+        n=$(grep -c "^Watchdog: a density excursion to .* fell back below 0.1 within" $log)
+        [ "$n" -gt 0 ] || fail "no tolerated excursion was logged"
+        checkGrep $log "^Watchdog: $n tolerated density excursion.s. beyond 0.1, the largest 0\.[01][0-9]*, the longest" "the summary counts the $n logged"
+        note "ok: $n excursions beyond 0.1 tolerated: $(grep '^Watchdog: [0-9]* tolerated' $log)"
+        [ "$(latestTime $t)" = "$(latestTime $c)" ] || fail "the tolerant run did not end where the run without excursions did"
+        cmp $t/$(latestTime $t)/fluid/state $c/$(latestTime $c)/fluid/state \
+            || fail "tolerating excursions changed the run's state"
+        note "ok: the end state is bitwise that of the run with the limit 0.2"
+    else
+        [ $rc -ne 0 ] || fail "with the limit 0.1 and transientSteps 0 the run was not stopped"
+        checkGrep $log "Watchdog: density excursion, rho/rho0 in" "transientSteps 0 stops at the first excursion"
+    fi
 done
 
 echo "PASS"

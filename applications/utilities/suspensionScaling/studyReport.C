@@ -486,8 +486,8 @@ void Foam::studyReport::writeDivergencePlot
     {
         os  << ", [:" << dv.phiD().value << "] " << dv.prefactor() << "*("
             << dv.phiD().value << " - x)**" << dv.beta()
-            << " w l lw 2 t \"A (phi_d - phi)^{" << num(dv.beta(), 3)
-            << "}\"";
+            << " w l lw 2 t \"power law, beta " << num(dv.beta(), 3)
+            << "\"";
     }
     os  << "\nunset logscale y\nunset object 1\nunset arrow 1\n"
         << "set xlabel \"phi_d\"\nset ylabel \"chi^2\"\n"

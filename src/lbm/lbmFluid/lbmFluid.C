@@ -74,13 +74,13 @@ void Foam::lbmFluid::printSetup() const
 }
 
 
-bool Foam::lbmFluid::stateIsGood(labelVector& badCell) const
+bool Foam::lbmFluid::stateIsGood
+(
+    labelVector& badCell,
+    const scalar maxDeviation
+) const
 {
-    badCell = solver_->findBadCell
-    (
-        1 - maxDensityDeviation_,
-        1 + maxDensityDeviation_
-    );
+    badCell = solver_->findBadCell(1 - maxDeviation, 1 + maxDeviation);
     if (badCell.x() >= 0)
     {
         badCell += domain_->offset();
@@ -114,7 +114,7 @@ bool Foam::lbmFluid::stateIsGood(labelVector& badCell) const
 Foam::string Foam::lbmFluid::failure(const string& reason) const
 {
     labelVector cell;
-    stateIsGood(cell);
+    stateIsGood(cell, maxDensityDeviation_);
 
     OStringStream os;
     os  << reason.c_str();
@@ -126,7 +126,15 @@ Foam::string Foam::lbmFluid::failure(const string& reason) const
     os  << " at step " << solver_->nSteps() << " (t = " << runTime_.value()
         << " s)." << nl
         << "    Density allowed: |rho/rho0 - 1| <= " << maxDensityDeviation_
-        << " (watchdog/maxDensityDeviation)" << nl;
+        << " (watchdog/maxDensityDeviation)";
+    if (transientSteps_ > 0)
+    {
+        os  << ", beyond it for up to " << transientSteps_ << " steps"
+            << " (transientSteps) within " << hardDensityDeviation_
+            << " (hardDensityDeviation) while the lattice Mach number stays"
+            << " within " << transientMach_ << " (transientMach)";
+    }
+    os  << nl;
     if (driver().empty())
     {
         os  << "    Lower the Mach number (smaller deltaT or Ma), raise tau,"
@@ -154,7 +162,14 @@ void Foam::lbmFluid::watchdogFail(const string& reason)
 Foam::string Foam::lbmFluid::checkState() const
 {
     labelVector bad;
-    if (stateIsGood(bad))
+    if
+    (
+        stateIsGood
+        (
+            bad,
+            transientSteps_ > 0 ? hardDensityDeviation_ : maxDensityDeviation_
+        )
+    )
     {
         return string();
     }
@@ -163,6 +178,99 @@ Foam::string Foam::lbmFluid::checkState() const
         "density excursion or non-finite density, found in the state to"
         " snapshot"
     );
+}
+
+
+bool Foam::lbmFluid::snapshotReady() const
+{
+    labelVector bad;
+    return excursionStart_ < 0 && stateIsGood(bad, maxDensityDeviation_);
+}
+
+
+void Foam::lbmFluid::watchExcursion
+(
+    const scalar rhoMin,
+    const scalar rhoMax,
+    const scalar Ma,
+    const label step
+)
+{
+    const scalar deviation = max(1 - rhoMin, rhoMax - 1);
+    if (deviation > maxDensityDeviation_)
+    {
+        if (excursionStart_ < 0)
+        {
+            excursionStart_ = step;
+            excursionPeak_ = 0;
+        }
+        excursionPeak_ = max(excursionPeak_, deviation);
+        const label lasted = step - excursionStart_;
+        if
+        (
+            transientSteps_ == 0
+         || deviation > hardDensityDeviation_
+         || Ma > transientMach_
+        )
+        {
+            OStringStream os;
+            os  << "density excursion, rho/rho0 in [" << rhoMin << ", "
+                << rhoMax << "]";
+            if (transientSteps_ > 0 && deviation > hardDensityDeviation_)
+            {
+                os  << ", beyond hardDensityDeviation";
+            }
+            else if (transientSteps_ > 0)
+            {
+                os  << ", with the fluid accelerated to lattice Mach " << Ma
+                    << " (beyond transientMach " << transientMach_
+                    << "): a runaway, not a contact's excursion";
+            }
+            watchdogFail(os.str());
+        }
+        if (lasted >= transientSteps_)
+        {
+            OStringStream os;
+            os  << "density excursion beyond " << maxDensityDeviation_
+                << " for " << lasted << " steps (from step "
+                << excursionStart_ << ", peak " << excursionPeak_ << ")";
+            watchdogFail(os.str());
+        }
+    }
+    else if (excursionStart_ >= 0)
+    {
+        const label lasted = step - excursionStart_;
+        ++nTransients_;
+        largestTransient_ = max(largestTransient_, excursionPeak_);
+        longestTransient_ = max(longestTransient_, lasted);
+        Info<< "Watchdog: a density excursion to |rho/rho0 - 1| = "
+            << excursionPeak_ << " from step " << excursionStart_
+            << " fell back below " << maxDensityDeviation_ << " within "
+            << lasted << " steps (tolerated: transientSteps "
+            << transientSteps_ << ")" << nl;
+        excursionStart_ = -1;
+    }
+}
+
+
+void Foam::lbmFluid::end()
+{
+    if (transientSteps_ > 0)
+    {
+        Info<< "Watchdog: " << nTransients_ << " tolerated density"
+            << " excursion(s) beyond " << maxDensityDeviation_;
+        if (nTransients_)
+        {
+            Info<< ", the largest " << largestTransient_ << ", the longest "
+                << longestTransient_ << " steps";
+        }
+        if (excursionStart_ >= 0)
+        {
+            Info<< "; one under way at the end (from step "
+                << excursionStart_ << ", peak " << excursionPeak_ << ")";
+        }
+        Info<< nl;
+    }
 }
 
 
@@ -226,8 +334,16 @@ Foam::lbmFluid::lbmFluid
     solverModule(name, runTime, moduleDict),
     acceleration_(dict_.getOrDefault<vector>("acceleration", Zero)),
     maxDensityDeviation_(0.2),
+    transientSteps_(0),
+    hardDensityDeviation_(0.3),
+    transientMach_(0.1),
     snapshotInterval_(1000),
     checkInterval_(10),
+    excursionStart_(-1),
+    excursionPeak_(0),
+    nTransients_(0),
+    largestTransient_(0),
+    longestTransient_(0),
     writeVTK_(dict_.getOrDefault<bool>("writeVTK", true)),
     kernelSeconds_(0),
     reportSteps_(0)
@@ -255,6 +371,19 @@ Foam::lbmFluid::lbmFluid
     maxDensityDeviation_ = inputChecks::getScalarOrDefault
     (
         watch, "maxDensityDeviation", 0.2, 0, 1, true
+    );
+    transientSteps_ = inputChecks::getLabelOrDefault
+    (
+        watch, "transientSteps", 0, 0, labelMax
+    );
+    hardDensityDeviation_ = inputChecks::getScalarOrDefault
+    (
+        watch, "hardDensityDeviation", max(0.3, maxDensityDeviation_),
+        maxDensityDeviation_, 1
+    );
+    transientMach_ = inputChecks::getScalarOrDefault
+    (
+        watch, "transientMach", 0.1, 0, 1, true
     );
     snapshotInterval_ = inputChecks::getLabelOrDefault
     (
@@ -331,7 +460,7 @@ Foam::lbmFluid::lbmFluid
     }
 
     labelVector bad;
-    if (!stateIsGood(bad))
+    if (!stateIsGood(bad, maxDensityDeviation_))
     {
         FatalIOErrorInFunction(dict_)
             << "The initial state has a non-positive, non-finite or"
@@ -403,19 +532,13 @@ void Foam::lbmFluid::evolve()
     {
         watchdogFail("non-finite populations (NaN or Inf)");
     }
-    if
-    (
-        measured
-     && (
-            s.rhoMin < 1 - maxDensityDeviation_
-         || s.rhoMax > 1 + maxDensityDeviation_
-        )
-    )
+    if (measured)
     {
-        OStringStream os;
-        os  << "density excursion, rho/rho0 in [" << s.rhoMin << ", "
-            << s.rhoMax << "]";
-        watchdogFail(os.str());
+        watchExcursion
+        (
+            s.rhoMin, s.rhoMax,
+            std::sqrt(s.u2Max/lbm::latticeUnits::cs2), s.step
+        );
     }
 }
 

@@ -21,6 +21,20 @@ Description
     passed the checks (snapshots taken together every snapshotInterval
     steps, see solverModuleList), never over the start time's inputs.
 
+    With transientSteps > 0 an excursion beyond maxDensityDeviation is
+    tolerated while it stays within hardDensityDeviation, the largest
+    lattice Mach number within transientMach, and it falls back within
+    transientSteps steps: in dense sheared packings the fluid that the
+    partially saturated cells slave to spheres pressed together, or onto
+    a plate, strays that far at a contact and recovers in a calm flow
+    (phi 0.60 at 1056 1/s: up to 0.233 for up to 820 steps, Ma 0.008),
+    where a runaway accelerates the fluid (a dense run with the slaved
+    fluid's inertia lagged: Ma 0.32 at a deviation of 0.27). Each
+    tolerated excursion is logged (its peak, how long it lasted), no
+    snapshot is taken during one, and the run's end sums them up.
+    transientSteps 0 (the default) stops at the first check beyond
+    maxDensityDeviation.
+
     Output at write times: the restart state (time/fluid/state, binary,
     exact: a split run ends bitwise identical to an unsplit one) and,
     optionally, density and velocity as VTK image data in VTK/ with a
@@ -57,6 +71,9 @@ Usage
     watchdog
     {
         maxDensityDeviation 0.2;    // |rho/rho0 - 1| allowed
+        transientSteps      0;      // steps an excursion beyond it may last
+        hardDensityDeviation 0.3;   // never allowed (with transientSteps)
+        transientMach       0.1;    // nor beyond it with a lattice Mach above
         checkInterval       10;     // steps between checks
         snapshotInterval    1000;   // steps; 0 keeps no snapshot
     }
@@ -129,8 +146,20 @@ class lbmFluid
         // Watchdog
 
             scalar maxDensityDeviation_;
+            label transientSteps_;
+            scalar hardDensityDeviation_;
+            scalar transientMach_;
             label snapshotInterval_;
             label checkInterval_;
+
+            //- The excursion under way (start step, -1 if none) and its peak
+            label excursionStart_;
+            scalar excursionPeak_;
+
+            //- The tolerated excursions so far
+            label nTransients_;
+            scalar largestTransient_;
+            label longestTransient_;
 
 
 
@@ -158,8 +187,20 @@ class lbmFluid
         //- Stop at the last good state of every module, and explain
         [[noreturn]] void watchdogFail(const string& reason);
 
-        //- Check the current state cell by cell (snapshots, start)
-        bool stateIsGood(labelVector& badCell) const;
+        //- Check the current state cell by cell (snapshots, start):
+        //  |rho/rho0 - 1| <= maxDeviation and finite everywhere
+        bool stateIsGood(labelVector& badCell, const scalar maxDeviation)
+            const;
+
+        //- Follow an excursion beyond maxDensityDeviation at a check step:
+        //  stop unless it is a tolerated transient
+        void watchExcursion
+        (
+            const scalar rhoMin,
+            const scalar rhoMax,
+            const scalar Ma,
+            const label step
+        );
 
         //- Equilibrium with the linear profile between two walls
         void initialiseCouette();
@@ -220,6 +261,7 @@ public:
             virtual bool fixedDeltaT() const { return true; }
             virtual void evolve();
             virtual void report(Ostream& os) const;
+            virtual void end();
             virtual bool readState();
             virtual bool writeState() const;
 
@@ -228,6 +270,7 @@ public:
                 return snapshotInterval_;
             }
             virtual string checkState() const;
+            virtual bool snapshotReady() const;
             virtual void snapshot() { solver_->snapshot(); }
             virtual void restoreSnapshot() { solver_->restoreSnapshot(); }
 };

@@ -270,6 +270,14 @@ public:
                 return string();
             }
 
+            //- Whether the current state may replace the last snapshot:
+            //  not during a tolerated excursion (checkState found nothing
+            //  to stop for, but the state is not a good one to go back to)
+            virtual bool snapshotReady() const
+            {
+                return true;
+            }
+
             //- Keep a copy of the current state
             virtual void snapshot()
             {}

@@ -363,6 +363,7 @@ void Foam::solverModuleList::snapshot()
     {
         return;
     }
+    bool ready = true;
     for (const solverModule& m : modules_)
     {
         const string problem(m.checkState());
@@ -370,6 +371,12 @@ void Foam::solverModuleList::snapshot()
         {
             stopAtLastGoodState("Watchdog: " + problem);
         }
+        ready = ready && m.snapshotReady();
+    }
+    if (!ready)
+    {
+        // The last snapshot stays the one to go back to
+        return;
     }
     for (solverModule& m : modules_)
     {
