@@ -9,6 +9,8 @@
 # before anything runs, with the measurement and a tau that works; so is
 # a solid fraction above the densest measured, 0.60, and a slow mapped
 # point whose contacts need more cells per diameter (as many as it says).
+# With soft contacts (kappa 3.5e4-1.5e5) the chosen tau is at most 0.55,
+# and a larger one given is refused.
 # With the limit lowered to 0.1 the watchdog lets the contacts' excursions
 # pass (transientSteps), logs each and ends bitwise where the run did;
 # with transientSteps 0 it stops at the first.
@@ -53,6 +55,22 @@ setEntry $d cellsPerDiameter "$n"
     || fail "cellsPerDiameter $n, as the refusal says, was refused too: $(grep -A2 FATAL base/log.slowFixed)"
 note "ok: phi 0.60 at 10 1/s refused at 8 cells per D_p, accepted at $n as the message says"
 setEntry $d cellsPerDiameter 8
+
+# Soft contacts (the size group's eta_f 2.06 Pa s at 100 1/s, mapped:
+# kappa 6.8e4): the set-up keeps tau at 0.55, where such a point ran (at
+# 0.595-0.69 it was stopped); a larger tau given (0.65) is refused
+setEntry $d gammaDot 100
+setEntry $d mu 2.06
+(cd base && shearCellSetup > log.soft 2>&1) || fail "the soft dense point was refused: $(grep -A2 FATAL base/log.soft)"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.55 0.55 "tau of phi 0.60 at kappa 6.8e4"
+checkGrep base/log.soft "soft contacts, kappa in \[35000, 150000\): at most 0.55" "the set-up says why"
+setEntry $d lattice/tau 0.65
+(cd base && shearCellSetup > log.softTau 2>&1) && fail "tau 0.65 at kappa 6.8e4 was accepted"
+checkGrep base/log.softTau "^tau 0.65 with soft contacts \(kappa 68371" "tau 0.65 at kappa 6.8e4 refused"
+checkGrep base/log.softTau "kappa 6.8e4 at tau 0.595-0.69 was stopped at strain 1.35-1.66" "the refusal names the measurement"
+checkGrep base/log.softTau "lower it to 0.55" "the refusal gives the tau that works"
+setEntry $d lattice/tau auto
+setEntry $d mu 0.0206
 setEntry $d gammaDot 1056
 removeEntry $d similarity
 removeEntry $d lattice/tauMin

@@ -190,6 +190,15 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
                 "dense: at most " + Foam::name(denseTauMax) + " from phi "
               + Foam::name(densePhi);
         }
+        if (softJammed() && tau > softTauMax)
+        {
+            tau = max(tauMin, softTauMax);
+            tauNote =
+                "soft contacts, kappa in [" + Foam::name(softKappaMin) + ", "
+              + Foam::name(softKappa) + "): at most "
+              + Foam::name(softTauMax) + " from phi " + Foam::name(jammedPhi)
+              + " with friction";
+        }
         // (suggested only where it is not already the setting)
         const std::string lowerTauMin
         (
@@ -267,6 +276,30 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
         {
             os  << "    Remove lattice/tau to let the set-up choose, or lower"
                 << " it to " << tauC;
+            inputChecks::fatal(ld, "tau", os.str());
+        }
+    }
+    if (softJammed() && tau > softTauMax*(1 + 1e-9))
+    {
+        OStringStream os;
+        os  << "tau " << tau << " with soft contacts (kappa " << kappa
+            << " in [" << softKappaMin << ", " << softKappa << ")) at phi "
+            << phi << " with friction."
+            << nl << "    Measured at phi 0.60 (6 D_p box): kappa 6.8e4 at tau"
+            << " 0.595-0.69 was stopped at strain 1.35-1.66 by the fluid's"
+            << " density at the plates (beyond 0.3), with t_c resolved in"
+            << " 5.8 or 10 lattice steps; at tau 0.55 and 0.53 it ran"
+            << " (doc/stability.md)." << nl;
+        if (!stabilityCheck)
+        {
+            WarningInFunction
+                << os.str().c_str() << "    Run as asked (stabilityCheck off)"
+                << endl;
+        }
+        else
+        {
+            os  << "    Remove lattice/tau to let the set-up choose, or lower"
+                << " it to " << softTauMax;
             inputChecks::fatal(ld, "tau", os.str());
         }
     }

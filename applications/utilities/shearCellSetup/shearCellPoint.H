@@ -106,6 +106,19 @@ public:
         static constexpr scalar densePhi = 0.5;
         static constexpr scalar denseTauMax = 0.8;
 
+        //- Frictional from jammedPhi with soft contacts (kappa in
+        //  [softKappaMin, softKappa)) the chosen tau is at most
+        //  softTauMax: at phi 0.60 (6 D_p box) kappa 6.8e4 at tau
+        //  0.595-0.69 was stopped at strain 1.35-1.66 by the density at
+        //  the plates (beyond 0.3), with t_c resolved in 5.8 or 10 lattice
+        //  steps; at tau 0.55 and 0.53 it ran without an excursion beyond
+        //  0.2, and so did five points of kappa 6.5e4-6.8e4 at 0.55;
+        //  kappa 2.1e5 ran at tau up to 0.609; kappa 6.5e3 ran at tau 0.8
+        //  and was stopped at 0.55 (an overlap of 0.2 D)
+        static constexpr scalar softKappaMin = 3.5e4;
+        static constexpr scalar softKappa = 1.5e5;
+        static constexpr scalar softTauMax = 0.55;
+
 
 private:
 
@@ -148,6 +161,12 @@ public:
         //- Frictional and at least jammedPhi: the lattice step resolves
         //  the contacts (jammedContactSteps)
         bool jammed() const { return muP > 0 && phi >= jammedPhi; }
+
+        //- Jammed with contacts soft enough to need tau <= softTauMax
+        bool softJammed() const
+        {
+            return jammed() && kappa >= softKappaMin && kappa < softKappa;
+        }
 
         //- Lattice Mach number of plates moving at +-U, at tau
         scalar MachAt(const scalar tau) const;

@@ -69,7 +69,10 @@ Usage
     fluid's density by up to 0.20-0.33 at the spheres' contacts, at 100,
     330 and 1056 1/s; with 5.8 by 0.13-0.18); denser than
     phi 0.60 (the densest measured) is refused unless stabilityCheck is
-    off; from phi 0.5 the chosen tau is at most 0.8; the plates are 4
+    off; from phi 0.5 the chosen tau is at most 0.8, and from phi 0.56
+    with friction and soft contacts (kappa 3.5e4-1.5e5) at most 0.55 (at
+    phi 0.60, kappa 6.8e4, tau 0.595-0.69 was stopped by the density at
+    the plates, 0.55 ran), a larger one given refused; the plates are 4
     times stiffer than the spheres by default (as soft as the spheres,
     phi 0.58 fails at strain 0.28).
 
