@@ -123,14 +123,22 @@ rm -rf sig; mkdir sig; cp -r p112/system p112/constant sig/
 setEntry sig/system/controlDict endTime 1
 setEntry sig/system/controlDict functions/wallStress/writeInterval 100
 [ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-OMP_NUM_THREADS=1 mpirun -np 2 --oversubscribe lbmDemFoam -case sig -parallel > sig/log.lbmDemFoam 2>&1 &
-pid=$!
-for i in $(seq 100)
-do
-    grep -q "^Starting time loop" sig/log.lbmDemFoam 2>/dev/null && break
-    sleep 0.1
-done
-sleep 1
+
+# startInBackground <case>: mpirun -np 2 in the background, its pid in
+# $pid, returning once the time loop has run for a second
+startInBackground()
+{
+    OMP_NUM_THREADS=1 mpirun -np 2 --oversubscribe lbmDemFoam -case "$1" -parallel > "$1/log.lbmDemFoam" 2>&1 &
+    pid=$!
+    for i in $(seq 100)
+    do
+        grep -q "^Starting time loop" "$1/log.lbmDemFoam" 2>/dev/null && break
+        sleep 0.1
+    done
+    sleep 1
+}
+
+startInBackground sig
 kill -TERM $pid
 wait $pid
 checkGrep sig/log.lbmDemFoam "Signal 15 caught: writing the current state and stopping" "SIGTERM caught"
@@ -146,14 +154,7 @@ note "ok: both processes wrote their state at t = $t0 and stopped"
 # it first): the master, which caught nothing, reports it and both stop at
 # one written time
 rm -rf sig1; mkdir sig1; cp -r sig/system sig/constant sig1/
-OMP_NUM_THREADS=1 mpirun -np 2 --oversubscribe lbmDemFoam -case sig1 -parallel > sig1/log.lbmDemFoam 2>&1 &
-pid=$!
-for i in $(seq 100)
-do
-    grep -q "^Starting time loop" sig1/log.lbmDemFoam 2>/dev/null && break
-    sleep 0.1
-done
-sleep 1
+startInBackground sig1
 rank1=
 for c in $(pgrep -P $pid)
 do

@@ -266,18 +266,7 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             << " spheres' contacts, at 100, 330 and 1056 1/s, where the"
             << " watchdog stops runs (0.2); with 5.8 by 0.13-0.18"
             << " (doc/stability.md)." << nl;
-        if (!stabilityCheck)
-        {
-            WarningInFunction
-                << os.str().c_str() << "    Run as asked (stabilityCheck off)"
-                << endl;
-        }
-        else
-        {
-            os  << "    Remove lattice/tau to let the set-up choose, or lower"
-                << " it to " << tauC;
-            inputChecks::fatal(ld, "tau", os.str());
-        }
+        refuseTau(ld, os.str(), tauC);
     }
     if (softJammed() && tau > softTauMax*(1 + 1e-9))
     {
@@ -290,21 +279,30 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             << " density at the plates (beyond 0.3), with t_c resolved in"
             << " 5.8 or 10 lattice steps; at tau 0.55 and 0.53 it ran"
             << " (doc/stability.md)." << nl;
-        if (!stabilityCheck)
-        {
-            WarningInFunction
-                << os.str().c_str() << "    Run as asked (stabilityCheck off)"
-                << endl;
-        }
-        else
-        {
-            os  << "    Remove lattice/tau to let the set-up choose, or lower"
-                << " it to " << softTauMax;
-            inputChecks::fatal(ld, "tau", os.str());
-        }
+        refuseTau(ld, os.str(), softTauMax);
     }
     dt = (tau - 0.5)*dx*dx/(3*muSim/rho);
     stepsPerStrain = 1/(gammaDot*dt);
+}
+
+
+void Foam::shearCellPoint::refuseTau
+(
+    const dictionary& latticeDict,
+    const std::string& why,
+    const scalar tauThatWorks
+) const
+{
+    if (!stabilityCheck)
+    {
+        WarningInFunction
+            << why.c_str() << "    Run as asked (stabilityCheck off)" << endl;
+        return;
+    }
+    OStringStream os;
+    os  << why.c_str() << "    Remove lattice/tau to let the set-up choose,"
+        << " or lower it to " << tauThatWorks;
+    inputChecks::fatal(latticeDict, "tau", os.str());
 }
 
 

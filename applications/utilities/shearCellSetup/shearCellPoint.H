@@ -171,6 +171,15 @@ public:
         //- Lattice Mach number of plates moving at +-U, at tau
         scalar MachAt(const scalar tau) const;
 
+        //- A tau given beyond a measured limit (why: the message): refused
+        //  with the tau that works, or only warned with stabilityCheck off
+        void refuseTau
+        (
+            const dictionary& latticeDict,
+            const std::string& why,
+            const scalar tauThatWorks
+        ) const;
+
         //- Write the derived values as the entries of a dictionary
         void writeValues(Ostream& os) const;
 

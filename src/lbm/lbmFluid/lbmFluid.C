@@ -183,6 +183,11 @@ Foam::string Foam::lbmFluid::checkState() const
 
 bool Foam::lbmFluid::snapshotReady() const
 {
+    // Without tolerated excursions checkState has scanned at the limit
+    if (transientSteps_ == 0)
+    {
+        return true;
+    }
     labelVector bad;
     return excursionStart_ < 0 && stateIsGood(bad, maxDensityDeviation_);
 }
