@@ -77,6 +77,42 @@ awk '!/^#/ && $NF == "ok" && !($9 > 1 && $9 < 3 && $8 == 1) { bad = 1 } END { ex
     || fail "an ok row without a plausible eta_r or packing 1: $(grep ' ok$' $t | head -2)"
 note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad' $t | awk '{ print $NF }' | cut -c1-60))"
 
+# Re-averaged over a strain window: the slow point (strain 60) as if it had
+# ended at strain 20 and averaged from 10, its eta_r the mean of the plate
+# series over that window (of its first 10 blocks' samples, as the
+# tables' means are),
+# its wall time scaled by 20/60; the tiny points (strain 0.25) end before
+# the window. (The whole run's series, point.series, joins the restarts of
+# the killed point; the window is cut from it here.)
+shearCellSweep -case base -collect -window 10 20 > log.window 2>&1 \
+    || fail "the windowed collection failed: $(tail -3 log.window)"
+w=sweep/results.window10-20.dat
+[ -f $w ] || fail "no $w: $(tail -3 log.window)"
+[ "$(head -1 $w)" = "$(head -1 $t)" ] || fail "the windowed table's columns: $(head -1 $w)"
+slow=$(grep '^slow ' $w)
+full=$(grep '^slow ' $t)
+expectEta=$(awk -v a=$(awk 'BEGIN { print 10/1056 }') -v b=$(awk 'BEGIN { print 20/1056*(1 + 1e-9) }') \
+        '$1 >= a && $1 <= b { v[n++] = $4 }
+         END { m = 10*int(n/10); for (i = 0; i < m; i++) s += v[i]; printf "%.10g %d", s/m, m }' \
+        sweep/slow/phi0.1_gd1056/point.series)
+echo "$slow" | awk -v e="${expectEta% *}" -v f="$full" '
+    { split(f, F)
+      d = $9 - e; if (d < 0) d = -d
+      if (d > 1e-6*e) { print "eta_r " $9 " not the window mean " e; exit 1 }
+      if ($18 != 20) { print "strain " $18 " not 20"; exit 1 }
+      r = $25 - F[25]/3; if (r < -0.051 || r > 0.051) { print "wall time " $25 " not 20/60 of " F[25]; exit 1 }
+      if ($9 == F[9]) { print "eta_r the same as over the whole run"; exit 1 }
+      if ($NF != "ok") { print "status " $NF; exit 1 } }' > log.windowCheck \
+    || fail "the windowed row of the slow point: $(cat log.windowCheck): $slow"
+[ "$(grep -c ' window_beyond_run$' $w)" -eq 4 ] \
+    || fail "the 4 tiny points should end before the window: $(grep '^tiny' $w | awk '{ print $2, $18, $NF }' | tr '\n' ' ')"
+cmp -s $t sweep/results.dat || fail "the windowed collection changed results.dat"
+msg=$(shearCellSweep -case base -collect -window 20 10 2>&1) && fail "a window from 20 to 10 was accepted"
+echo "$msg" | grep -q "two strains with 0 <= from < to (got '20' '10')" || fail "the message for a bad window: $msg"
+msg=$(shearCellSweep -case base -window 1 2 2>&1) && fail "-window without -collect was accepted"
+echo "$msg" | grep -q -- "-window goes with -collect" || fail "the message for -window alone: $msg"
+note "ok: re-averaged over strain 10-20: eta_r ${slow:+$(echo $slow | awk '{ print $9 }')} (the window's mean of ${expectEta#* } samples; whole run $(echo $full | awk '{ print $9 }')), wall time scaled, the short points beyond the run"
+
 # Stopped from elsewhere as Ctrl-C does (SIGTERM to the runner): the running
 # point writes its state, the points not yet started do not start
 sed -e 's/^directory .*/directory "..\/sweep2";/' \
