@@ -82,6 +82,22 @@ setEntry $d lattice/tau auto
 tau=$(foamDictionary base/constant/shearCellValues -entry tau -value)
 checkRange "$tau" 0.561 0.562 "tau at phi 0.60 (t_c/5.8 at the base group)"
 checkGrep base/log.shearCellSetup "t_c = 5.8 lattice steps, from phi 0.56 with friction" "the set-up says why"
+
+# High friction jams looser packings: with mu_p 1.0 the contact step from
+# phi 0.55 (there tau 0.8 was stopped), not below; with mu_p 0.5 not at 0.55
+setEntry $d phi 0.55
+(cd base && shearCellSetup > log.phi055 2>&1) || fail "phi 0.55 refused: $(grep -A2 FATAL base/log.phi055)"
+checkGrep base/log.phi055 "dense: at most 0.8 from phi 0.5" "phi 0.55, mu_p 0.5: no contact step"
+setEntry $d contact/mu 1.0
+(cd base && shearCellSetup > log.phi055mu1 2>&1) || fail "phi 0.55 mu_p 1 refused: $(grep -A2 FATAL base/log.phi055mu1)"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.561 0.562 "tau at phi 0.55 with mu_p 1.0 (t_c/5.8)"
+checkGrep base/log.phi055mu1 "t_c = 5.8 lattice steps, from phi 0.55 with friction mu_p > 0.5" "phi 0.55, mu_p 1.0: the set-up says why"
+setEntry $d phi 0.54
+(cd base && shearCellSetup > log.phi054mu1 2>&1) || fail "phi 0.54 mu_p 1 refused"
+checkGrep base/log.phi054mu1 "dense: at most 0.8 from phi 0.5" "phi 0.54, mu_p 1.0: no contact step"
+setEntry $d contact/mu 0.5
+setEntry $d phi 0.60
+(cd base && shearCellSetup > log.shearCellSetup 2>&1) || fail "shearCellSetup failed: $(tail -5 base/log.shearCellSetup)"
 createParticles -case base > base/log.createParticles 2>&1 || fail "createParticles failed"
 
 for lub in none NguyenLadd

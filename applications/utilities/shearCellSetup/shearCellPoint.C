@@ -108,7 +108,7 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     (
         ld, "contactSteps", jammed() ? jammedContactSteps : 0, 0, 1000, false,
         "Smallest contact time t_c in lattice steps (default 5.8 from phi"
-        " 0.56 with friction, 0: none)"
+        " 0.56 with friction, from 0.55 with mu_p above 0.5, 0: none)"
     );
     tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
@@ -181,7 +181,8 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             tau = tauC;
             tauNote =
                 "t_c = " + Foam::name(contactSteps) + " lattice steps, from"
-                " phi " + Foam::name(jammedPhi) + " with friction";
+                " phi " + Foam::name(jammedPhiOf()) + " with friction"
+              + (muP > highFriction ? " mu_p > " + Foam::name(highFriction) : "");
         }
         if (phi >= densePhi && tau > denseTauMax)
         {
@@ -196,7 +197,7 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             tauNote =
                 "soft contacts, kappa in [" + Foam::name(softKappaMin) + ", "
               + Foam::name(softKappa) + "): at most "
-              + Foam::name(softTauMax) + " from phi " + Foam::name(jammedPhi)
+              + Foam::name(softTauMax) + " from phi " + Foam::name(jammedPhiOf())
               + " with friction";
         }
         // (suggested only where it is not already the setting)

@@ -95,8 +95,14 @@ public:
         //  t_c/jammedContactSteps: at phi 0.57-0.60 the fluid's density at
         //  the spheres' contacts strayed by up to 0.20-0.33 with t_c 1.2
         //  lattice steps (tau 0.8; the watchdog stops at 0.2), at 330 and
-        //  100 1/s as at 1056, and by 0.13-0.18 with 5.8
+        //  100 1/s as at 1056, and by 0.13-0.18 with 5.8. Friction
+        //  above highFriction jams looser packings: with mu_p 1.0 phi 0.55
+        //  was stopped by the density at the contacts at tau 0.8 at 100,
+        //  330 and 1056 1/s (phi 0.54 ran), so there it is
+        //  jammedPhiHighFriction
         static constexpr scalar jammedPhi = 0.56;
+        static constexpr scalar highFriction = 0.5;
+        static constexpr scalar jammedPhiHighFriction = 0.55;
         static constexpr scalar jammedContactSteps = 5.8;
 
         //- From this solid fraction the chosen tau is at most denseTauMax
@@ -158,9 +164,15 @@ public:
 
         scalar endTime() const { return endStrain/gammaDot; }
 
-        //- Frictional and at least jammedPhi: the lattice step resolves
-        //  the contacts (jammedContactSteps)
-        bool jammed() const { return muP > 0 && phi >= jammedPhi; }
+        //- The solid fraction from which this point's friction jams
+        scalar jammedPhiOf() const
+        {
+            return muP > highFriction ? jammedPhiHighFriction : jammedPhi;
+        }
+
+        //- Frictional and at least jammedPhiOf(): the lattice step
+        //  resolves the contacts (jammedContactSteps)
+        bool jammed() const { return muP > 0 && phi >= jammedPhiOf(); }
 
         //- Jammed with contacts soft enough to need tau <= softTauMax
         bool softJammed() const

@@ -55,7 +55,8 @@ Usage
                                 // (MaMax default 0.1, 0.03 from phi 0.5)
                                 // contactSteps 5.8: a lattice step of at
                                 // most t_c/5.8 (default from phi 0.56
-                                // with friction, else 0: none)
+                                // with friction, 0.55 with mu_p above
+                                // 0.5, else 0: none)
                                 // (tau auto: chosen, the default)
     similarity      { Re 0.3; phiMax 0.55; }  // optional: Stokes-limit
                                 // similarity, up to phiMax (default 0.55)
@@ -64,7 +65,9 @@ Usage
     \endverbatim
 
     Measured limits (the base group; doc/stability.md): from phi 0.56
-    frictional points take a lattice step of at most t_c/5.8 (with the
+    frictional points take a lattice step of at most t_c/5.8, from 0.55
+    with mu_p above 0.5 (mu_p 1.0 at phi 0.55 was stopped by the density
+    at the contacts at tau 0.8 at 100-1056 1/s, phi 0.54 ran) (with the
     contact time t_c 1.2 lattice steps, phi 0.57-0.60 stray from the
     fluid's density by up to 0.20-0.33 at the spheres' contacts, at 100,
     330 and 1056 1/s; with 5.8 by 0.13-0.18); denser than
