@@ -558,10 +558,25 @@ void Foam::studyReport::writeTransitionPlots
             ex  << ", " << e.eta().prefactor << "*x**" << e.eta().beta.value
                 << " w l t \"beta_eta " << withInterval(e.eta().beta) << "\"";
         }
-        ex  << "\nset xlabel \"phi - phi_d\"\nset ylabel \"tau_y (Pa)\"\n"
-            << "plot \"exponents.dat\" index 1 u 2:($5 > 0 ? $3 : 1/0) pt 7"
-            << " t \"significant\", \"\" index 1 u 2:($5 > 0 || $3 <= 0 ?"
-            << " 1/0 : $3) pt 6 t \"not significant\"";
+        ex  << "\nset xlabel \"phi - phi_d\"\nset ylabel \"tau_y (Pa)\"\n";
+        bool anyAbove = false;
+        for (const criticalExponents::point& p : e.abovePoints())
+        {
+            anyAbove = anyAbove || p.value > 0;
+        }
+        if (!anyAbove)
+        {
+            // (gnuplot refuses a plot without a point: an empty frame)
+            ex  << "set label 2 \"no yield stress above phi_d\" at graph"
+                << " 0.5, graph 0.5 center\nset xrange [1e-3:1e-1]\n"
+                << "set yrange [1:1e6]\nplot 1e-30 notitle";
+        }
+        else
+        {
+            ex  << "plot \"exponents.dat\" index 1 u 2:($5 > 0 ? $3 : 1/0)"
+                << " pt 7 t \"significant\", \"\" index 1 u 2:($5 > 0 ||"
+                << " $3 <= 0 ? 1/0 : $3) pt 6 t \"not significant\"";
+        }
         if (e.tau().found)
         {
             ex  << ", " << e.tau().prefactor << "*x**" << e.tau().beta.value
