@@ -91,7 +91,7 @@ w=sweep/results.window10-20.dat
 [ "$(head -1 $w)" = "$(head -1 $t)" ] || fail "the windowed table's columns: $(head -1 $w)"
 slow=$(grep '^slow ' $w)
 full=$(grep '^slow ' $t)
-expectEta=$(awk -v a=$(awk 'BEGIN { print 10/1056 }') -v b=$(awk 'BEGIN { print 20/1056*(1 + 1e-9) }') \
+expectEta=$(awk -v a=$(awk 'BEGIN { printf "%.10g", 10/1056*(1 - 1e-6) }') -v b=$(awk 'BEGIN { print 20/1056*(1 + 1e-9) }') \
         '$1 >= a && $1 <= b { v[n++] = $4 }
          END { m = 10*int(n/10); for (i = 0; i < m; i++) s += v[i]; printf "%.10g %d", s/m, m }' \
         sweep/slow/phi0.1_gd1056/point.series)
