@@ -27,8 +27,20 @@ setEntry $d averageFrom 0.5
 setEntry $d contact/wallKnFactor 4
 addEntry $d writeVTK no
 
+# setUp <log> <what>: shearCellSetup on base, into base/<log>, which must
+# accept the point; refusedBy <log> <what>: which must refuse it
+setUp()
+{
+    (cd base && shearCellSetup > "$1" 2>&1) \
+        || fail "$2 was refused: $(grep -A2 FATAL "base/$1")"
+}
+refusedBy()
+{
+    (cd base && shearCellSetup > "$1" 2>&1) && fail "$2 was accepted"
+}
+
 # The tutorial's tau 0.8 is refused at phi 0.60, before step 1
-(cd base && shearCellSetup > log.tau08 2>&1) && fail "phi 0.60 at tau 0.8 was accepted"
+refusedBy log.tau08 "phi 0.60 at tau 0.8"
 checkGrep base/log.tau08 "longer than t_c/5.8" "tau 0.8 at phi 0.60 refused on the contact time"
 checkGrep base/log.tau08 "phi 0.57-0.60 .* by up to 0.20-0.33" "the refusal names the measurement"
 checkGrep base/log.tau08 "lower it to 0.5[0-9]+" "the refusal gives a tau that works"
@@ -36,7 +48,7 @@ checkGrep base/log.tau08 "entry 'tau'" "the refusal names the entry"
 
 # Denser than measured is refused
 setEntry $d phi 0.62
-(cd base && shearCellSetup > log.phi062 2>&1) && fail "phi 0.62 was accepted"
+refusedBy log.phi062 "phi 0.62"
 checkGrep base/log.phi062 "above 0.6, the densest solid fraction measured" "phi 0.62 refused"
 
 # A slow point, mapped, whose contacts would need tau below tauMin: refused
@@ -45,14 +57,13 @@ setEntry $d phi 0.60
 setEntry $d gammaDot 10
 setEntry $d lattice "{ tau auto; tauMin 0.506; }"
 setEntry $d similarity "{ Re 0.3; phiMax 0.6; }"
-(cd base && shearCellSetup > log.slow 2>&1) && fail "phi 0.60 at 10 1/s, 8 cells per D_p, was accepted"
+refusedBy log.slow "phi 0.60 at 10 1/s, 8 cells per D_p,"
 checkGrep base/log.slow "gives a lattice step of t_c/5.8" "the slow dense point refused on the contact time"
 n=$(sed -n 's/.*use cellsPerDiameter \([0-9]*\) or more.*/\1/p' base/log.slow)
 [ -n "$n" ] || fail "the refusal names no cellsPerDiameter: $(grep -A2 FATAL base/log.slow)"
 grep -q 'or lattice { tauMin 0.506; }' base/log.slow && fail "the refusal suggests the tauMin already set"
 setEntry $d cellsPerDiameter "$n"
-(cd base && shearCellSetup > log.slowFixed 2>&1) \
-    || fail "cellsPerDiameter $n, as the refusal says, was refused too: $(grep -A2 FATAL base/log.slowFixed)"
+setUp log.slowFixed "cellsPerDiameter $n, as the refusal says,"
 note "ok: phi 0.60 at 10 1/s refused at 8 cells per D_p, accepted at $n as the message says"
 setEntry $d cellsPerDiameter 8
 
@@ -61,11 +72,11 @@ setEntry $d cellsPerDiameter 8
 # 0.595-0.69 it was stopped); a larger tau given (0.65) is refused
 setEntry $d gammaDot 100
 setEntry $d mu 2.06
-(cd base && shearCellSetup > log.soft 2>&1) || fail "the soft dense point was refused: $(grep -A2 FATAL base/log.soft)"
+setUp log.soft "the soft dense point"
 checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.55 0.55 "tau of phi 0.60 at kappa 6.8e4"
 checkGrep base/log.soft "soft contacts, kappa in \[35000, 150000\): at most 0.55" "the set-up says why"
 setEntry $d lattice/tau 0.65
-(cd base && shearCellSetup > log.softTau 2>&1) && fail "tau 0.65 at kappa 6.8e4 was accepted"
+refusedBy log.softTau "tau 0.65 at kappa 6.8e4"
 checkGrep base/log.softTau "^tau 0.65 with soft contacts \(kappa 68371" "tau 0.65 at kappa 6.8e4 refused"
 checkGrep base/log.softTau "kappa 6.8e4 at tau 0.595-0.69 was stopped at strain 1.35-1.66" "the refusal names the measurement"
 checkGrep base/log.softTau "lower it to 0.55" "the refusal gives the tau that works"
@@ -78,7 +89,7 @@ removeEntry $d lattice/tauMin
 # The set-up's own choice
 setEntry $d phi 0.60
 setEntry $d lattice/tau auto
-(cd base && shearCellSetup > log.shearCellSetup 2>&1) || fail "shearCellSetup failed: $(tail -5 base/log.shearCellSetup)"
+setUp log.shearCellSetup "phi 0.60"
 tau=$(foamDictionary base/constant/shearCellValues -entry tau -value)
 checkRange "$tau" 0.561 0.562 "tau at phi 0.60 (t_c/5.8 at the base group)"
 checkGrep base/log.shearCellSetup "t_c = 5.8 lattice steps, from phi 0.56 with friction" "the set-up says why"
@@ -86,18 +97,18 @@ checkGrep base/log.shearCellSetup "t_c = 5.8 lattice steps, from phi 0.56 with f
 # High friction jams looser packings: with mu_p 1.0 the contact step from
 # phi 0.55 (there tau 0.8 was stopped), not below; with mu_p 0.5 not at 0.55
 setEntry $d phi 0.55
-(cd base && shearCellSetup > log.phi055 2>&1) || fail "phi 0.55 refused: $(grep -A2 FATAL base/log.phi055)"
+setUp log.phi055 "phi 0.55"
 checkGrep base/log.phi055 "dense: at most 0.8 from phi 0.5" "phi 0.55, mu_p 0.5: no contact step"
 setEntry $d contact/mu 1.0
-(cd base && shearCellSetup > log.phi055mu1 2>&1) || fail "phi 0.55 mu_p 1 refused: $(grep -A2 FATAL base/log.phi055mu1)"
+setUp log.phi055mu1 "phi 0.55 with mu_p 1.0"
 checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.561 0.562 "tau at phi 0.55 with mu_p 1.0 (t_c/5.8)"
 checkGrep base/log.phi055mu1 "t_c = 5.8 lattice steps, from phi 0.55 with friction mu_p > 0.5" "phi 0.55, mu_p 1.0: the set-up says why"
 setEntry $d phi 0.54
-(cd base && shearCellSetup > log.phi054mu1 2>&1) || fail "phi 0.54 mu_p 1 refused"
+setUp log.phi054mu1 "phi 0.54 with mu_p 1.0"
 checkGrep base/log.phi054mu1 "dense: at most 0.8 from phi 0.5" "phi 0.54, mu_p 1.0: no contact step"
 setEntry $d contact/mu 0.5
 setEntry $d phi 0.60
-(cd base && shearCellSetup > log.shearCellSetup 2>&1) || fail "shearCellSetup failed: $(tail -5 base/log.shearCellSetup)"
+setUp log.shearCellSetup "phi 0.60"
 createParticles -case base > base/log.createParticles 2>&1 || fail "createParticles failed"
 
 for lub in none NguyenLadd

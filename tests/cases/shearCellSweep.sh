@@ -84,6 +84,7 @@ note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad'
 # its wall time scaled by 20/60; the tiny points (strain 0.25) end before
 # the window. (The whole run's series, point.series, joins the restarts of
 # the killed point; the window is cut from it here.)
+cp $t results.beforeWindow
 shearCellSweep -case base -collect -window 10 20 > log.window 2>&1 \
     || fail "the windowed collection failed: $(tail -3 log.window)"
 w=sweep/results.window10-20.dat
@@ -106,7 +107,7 @@ echo "$slow" | awk -v e="${expectEta% *}" -v f="$full" '
     || fail "the windowed row of the slow point: $(cat log.windowCheck): $slow"
 [ "$(grep -c ' window_beyond_run$' $w)" -eq 4 ] \
     || fail "the 4 tiny points should end before the window: $(grep '^tiny' $w | awk '{ print $2, $18, $NF }' | tr '\n' ' ')"
-cmp -s $t sweep/results.dat || fail "the windowed collection changed results.dat"
+cmp -s results.beforeWindow $t || fail "the windowed collection changed results.dat"
 msg=$(shearCellSweep -case base -collect -window 20 10 2>&1) && fail "a window from 20 to 10 was accepted"
 echo "$msg" | grep -q "two strains with 0 <= from < to (got '20' '10')" || fail "the message for a bad window: $msg"
 msg=$(shearCellSweep -case base -window 1 2 2>&1) && fail "-window without -collect was accepted"
