@@ -49,6 +49,10 @@ refuse subCycles "subCycles 2 gives DEM steps of .* above t_c/10" \
     "foamDictionary constant/couplingProperties -entry subCycles -add 2 > /dev/null"
 grep -Eq "A value that works: subCycles [0-9]+" subCycles/log.lbmDemFoam || fail "subCycles: no working value"
 
+refuse interval "Entry 'solidFractionInterval' = 0 is out of range: allowed \[1, 1000\]" \
+    "foamDictionary constant/couplingProperties -entry solidFractionInterval -add 0 > /dev/null"
+grep -q "couplingProperties" interval/log.lbmDemFoam || fail "interval: file not named"
+
 refuse order "The coupling needs the fluid module 'fluid'" \
     "foamDictionary system/controlDict -entry modules -set '{ coupling { libs (LBMDEM); } fluid { libs (LBM); } particles { libs (DEM); } }' > /dev/null"
 

@@ -17,6 +17,7 @@
 #   column's largest value, over every step.
 # A parallel run restarts from its processor directories bitwise, and its
 # function objects write one .dat in the case, with the serial columns.
+# solidFractionInterval above 1 (serial only) is refused.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -26,12 +27,7 @@ smallShearCell base
 setEntry base/system/shearCellDict writeVTK yes
 shearCellSetup -case base > base/log.shearCellSetup 2>&1 || fail "shearCellSetup failed"
 createParticles -case base > base/log.createParticles 2>&1 || fail "createParticles failed"
-dt=$(sed -n 's/^ *dt = \([0-9.e+-]*\) s.*/\1/p' base/log.shearCellSetup | head -1)
-[ -n "$dt" ] || fail "no lattice step in log.shearCellSetup"
-setEntry base/system/controlDict endTime "$(awk -v d="$dt" 'BEGIN { printf "%.10g", 1000.5*d }')"
-setEntry base/system/controlDict writeControl timeStep
-setEntry base/system/controlDict writeInterval 500
-addEntry base/system/controlDict functions/stress/writePrecision 17
+latticeSteps base 1000 500
 nP=$(sed -n 's/^ *\([0-9]*\) particles, phi reached.*/\1/p' base/log.createParticles | head -1)
 [ -n "$nP" ] || fail "no particle count in log.createParticles: $(tail -3 base/log.createParticles)"
 ids="($(seq -s ' ' 0 $((nP - 1))))"
@@ -157,6 +153,16 @@ do
     done
 done
 note "ok: restarted run's fluid, particle, contact and coupling states at $final bitwise equal to the uninterrupted one"
+
+# The kept geometry of solidFractionInterval is serial only: refused
+rm -rf k; mkdir k; cp -r p112/system p112/constant p112/0 k/
+addEntry k/constant/couplingProperties solidFractionInterval 2
+if runParallel k 2
+then
+    fail "solidFractionInterval 2 was not refused in a decomposed run"
+fi
+checkGrep k/log.lbmDemFoam "solidFractionInterval 2 in a decomposed run" "solidFractionInterval refused in parallel"
+checkGrep k/log.lbmDemFoam "couplingProperties" "the refusal names the file"
 
 echo "PASS"
 #------------------------------------------------------------------------------

@@ -38,6 +38,11 @@ Usage
       - \par -repeats \<n\>        repeats (default 3)
       - \par -solidFraction \<name\>  planeCut (default), exact, subSampled or
                                   edgeLength
+      - \par -solidFractionInterval \<k\>  lattice steps between two
+                                  computations of the spheres' cells
+                                  (default 1: every step)
+      - \par -subCycles \<n\>      DEM sub-steps per lattice step (default
+                                  auto: t_c/50)
       - \par -dir \<dir\>          scratch directory (default /tmp)
 
 \*---------------------------------------------------------------------------*/
@@ -95,7 +100,9 @@ void makeCase
     const scalar phi,
     const label cells,
     const label box,
-    const word& solidFraction
+    const word& solidFraction,
+    const label solidFractionInterval,
+    const word& subCycles
 )
 {
     // The paper's base group: D = 0.071 mm, eta_f = 0.0206 Pa s,
@@ -136,7 +143,9 @@ void makeCase
     writeFile
     (
         dir/"constant/couplingProperties", "couplingProperties",
-        "solidFraction " + solidFraction + ";"
+        "solidFraction " + solidFraction + "; solidFractionInterval "
+      + std::to_string(solidFractionInterval) + "; subCycles " + subCycles
+      + ";"
     );
     writeFile
     (
@@ -180,6 +189,16 @@ int main(int argc, char *argv[])
     argList::addOption("steps", "n", "Steps per repeat (default 20)");
     argList::addOption("repeats", "n", "Repeats (default 3)");
     argList::addOption("solidFraction", "name", "Solid fraction method");
+    argList::addOption
+    (
+        "solidFractionInterval", "k",
+        "Lattice steps between two computations of the spheres' cells"
+        " (default 1)"
+    );
+    argList::addOption
+    (
+        "subCycles", "n", "DEM sub-steps per lattice step (default auto)"
+    );
     argList::addOption("dir", "dir", "Scratch directory (default /tmp)");
     argList args(argc, argv, false, false, false);
 
@@ -192,12 +211,14 @@ int main(int argc, char *argv[])
     const label nSteps = args.getOrDefault<label>("steps", 20);
     const label repeats = args.getOrDefault<label>("repeats", 3);
     const word fraction = args.getOrDefault<word>("solidFraction", "planeCut");
+    const label interval = args.getOrDefault<label>("solidFractionInterval", 1);
+    const word subCycles = args.getOrDefault<word>("subCycles", "auto");
     const fileName scratch = args.getOrDefault<fileName>("dir", "/tmp");
 
     Info<< "# lbmDemBenchmark: box " << box << " Dmax, " << cells
         << " cells per Dmax (" << box*cells << "^3 lattice), solid fraction "
-        << fraction << ", " << nSteps << " steps x " << repeats
-        << " repeats (median)" << nl;
+        << fraction << " computed every " << interval << " lattice step(s), "
+        << nSteps << " steps x " << repeats << " repeats (median)" << nl;
 
     for (const scalar phi : phis)
     {
@@ -209,7 +230,7 @@ int main(int argc, char *argv[])
         {
             rmDir(dir);
         }
-        makeCase(dir, phi, cells, box, fraction);
+        makeCase(dir, phi, cells, box, fraction, interval, subCycles);
 
         Time runTime(Time::controlDictName, fileName(dir.path()), fileName(dir.name()));
         const dictionary& modules = runTime.controlDict().subDict("modules");
@@ -228,6 +249,7 @@ int main(int argc, char *argv[])
         particles->setDeltaT(fluid->deltaT());
         autoPtr<solverModule> coupling =
             solverModule::New("coupling", runTime, modules.subDict("coupling"));
+        coupling->setDeltaT(fluid->deltaT());     // its subCycles
 
         for (label s = 0; s < 2; ++s)
         {

@@ -7,6 +7,8 @@
 #include "Pstream.H"
 #include "inputChecks.H"
 #include "IOmanip.H"
+#include "Map.H"
+#include "binaryState.H"
 #include "addToRunTimeSelectionTable.H"
 #include <chrono>
 #include <vector>
@@ -245,6 +247,12 @@ void Foam::lbmDemCoupling::printSummary(const word& weightingName) const
     {
         Info<< "    lubrication off" << nl;
     }
+    if (solidFractionInterval_ > 1)
+    {
+        Info<< "    solid fractions computed every " << solidFractionInterval_
+            << " lattice steps: between them the spheres keep their cells"
+            << " (an approximation, doc/performance.md)" << nl;
+    }
     Info<< "    slaved fluid "
         << (
                implicitSlaved_
@@ -274,6 +282,11 @@ Foam::lbmDemCoupling::lbmDemCoupling
     slaved_(),
     slavedSnapshot_(),
     lubricationWallForce_(fluid_.domain().walls().size(), Zero),
+    solidFractionInterval_(1),
+    coverAge_(1),
+    coverIds_(),
+    coverOrder_(),
+    restartCover_(),
     seconds_{0, 0, 0, 0},
     reportSteps_(0)
 {
@@ -326,6 +339,39 @@ Foam::lbmDemCoupling::lbmDemCoupling
         (
             dict_, "slavedFluid", {"implicit", "lagged"}, "implicit"
         ) == "implicit";
+
+    solidFractionInterval_ = inputChecks::getLabelOrDefault
+    (
+        dict_, "solidFractionInterval", 1, 1, 1000
+    );
+    if (solidFractionInterval_ > 1 && fluid_.domain().decomposition().decomposed())
+    {
+        inputChecks::fatal
+        (
+            dict_, "solidFractionInterval",
+            "solidFractionInterval " + Foam::name(solidFractionInterval_)
+          + " in a decomposed run: the kept geometry is for serial runs"
+            " only.\n    A value that works: solidFractionInterval 1"
+        );
+    }
+    coverAge_ = solidFractionInterval_;
+    if
+    (
+        solidFractionInterval_ > 1
+     && particles_.cloud().size()
+     && particles_.solver().solidFraction() >= 0.5
+    )
+    {
+        WarningInFunction
+            << "solidFractionInterval " << solidFractionInterval_
+            << " at solid fraction " << particles_.solver().solidFraction()
+            << ": accurate below phi 0.5 (eta_r within 0.5 % at phi 0.3"
+            << " up to 8 steps); at phi 0.55 eta_r rose in six of eight"
+            << " packings at 8 steps (geometric mean x1.5, within their"
+            << " scatter) and one of nine was stopped by the watchdog"
+            << " (doc/performance.md). solidFractionInterval 1 is exact"
+            << endl;
+    }
     readState();
 
     // This module orders the steps of the two it couples
@@ -473,10 +519,39 @@ void Foam::lbmDemCoupling::imprintParticles(const bool byPlanes)
 
     if (!d.decomposition().decomposed())
     {
+        if (byPlanes && keepCover())
+        {
+            // The cover's spheres, in its order, as they are now
+            vectorField x(c.x/dx), v(c.v*(dt/dx)), omega(c.omega*dt);
+            if (coverOrder_.size())
+            {
+                x = vectorField(x, coverOrder_);
+                v = vectorField(v, coverOrder_);
+                omega = vectorField(omega, coverOrder_);
+            }
+            if (restartCover_.size())
+            {
+                // Restarted within a cover's interval: its geometry again
+                scalarField R(c.radius/dx);
+                if (coverOrder_.size())
+                {
+                    R = scalarField(R, coverOrder_);
+                }
+                imprint_->remakeCover(restartCover_, R);
+                restartCover_.clear();
+            }
+            imprint_->imprintKept(x, v, omega, byPlanes);
+            ++coverAge_;
+            return;
+        }
         imprint_->imprint
         (
             c.x/dx, c.radius/dx, c.v*(dt/dx), c.omega*dt, byPlanes
         );
+        coverIds_ = c.id;
+        coverOrder_.clear();
+        restartCover_.clear();
+        coverAge_ = 1;
         return;
     }
 
@@ -562,6 +637,56 @@ void Foam::lbmDemCoupling::imprintParticles(const bool byPlanes)
         omega[k] = c.omega[blockParticle_[k]]*dt;
     }
     imprint_->imprint(vectorField(x), scalarField(R), v, omega, byPlanes);
+}
+
+
+bool Foam::lbmDemCoupling::keepCover()
+{
+    const labelList& id = particles_.cloud().id;
+    if (coverAge_ >= solidFractionInterval_ || id.size() != coverIds_.size())
+    {
+        return false;
+    }
+    coverOrder_.clear();
+    if (id == coverIds_)
+    {
+        return true;
+    }
+
+    // Reordered by the DEM since the cover: find each of its particles
+    Map<label> index(2*id.size());
+    forAll(id, i)
+    {
+        index.insert(id[i], i);
+    }
+    labelList order(coverIds_.size());
+    forAll(coverIds_, q)
+    {
+        const auto iter = index.cfind(coverIds_[q]);
+        if (!iter.found())
+        {
+            return false;
+        }
+        order[q] = *iter;
+    }
+    coverOrder_.transfer(order);
+    return true;
+}
+
+
+template<class Type>
+void Foam::lbmDemCoupling::toParticleOrder(Field<Type>& values) const
+{
+    if (coverOrder_.empty() || !imprint_->kept())
+    {
+        return;
+    }
+    Field<Type> ordered(values.size());
+    forAll(coverOrder_, q)
+    {
+        ordered[coverOrder_[q]] = values[q];
+    }
+    values.transfer(ordered);
 }
 
 
@@ -656,6 +781,8 @@ void Foam::lbmDemCoupling::particleForces()
     if (!fluid_.domain().decomposition().decomposed())
     {
         imprint_->forces(force_, torque_);
+        toParticleOrder(force_);
+        toParticleOrder(torque_);
         return;
     }
 
@@ -684,6 +811,8 @@ void Foam::lbmDemCoupling::slavedFluid
     if (!fluid_.domain().decomposition().decomposed())
     {
         imprint_->slavedFluid(volume, moment);
+        toParticleOrder(volume);
+        toParticleOrder(moment);
         return;
     }
 
@@ -721,7 +850,41 @@ bool Foam::lbmDemCoupling::readState()
     {
         return false;
     }
-    readStateFile("state", [&](Istream& is) { slaved_.read(is); });
+    readStateFile
+    (
+        "state",
+        [&](Istream& is)
+        {
+            slaved_.read(is);
+
+            // The kept cover (a state from before it has none: the
+            // geometry is computed at the first step)
+            token t(is);
+            if (!t.isWord() || t.wordToken() != "coverSteps")
+            {
+                return;
+            }
+            is.putBack(t);
+            const label age = binaryState::readEntry<label>(is, "coverSteps");
+            const label n = binaryState::readEntry<label>(is, "coverParticles");
+            if (n < 0)
+            {
+                FatalIOErrorInFunction(is)
+                    << "coverParticles " << n << " is negative"
+                    << exit(FatalIOError);
+            }
+            labelList ids(n);
+            vectorField centres(n);
+            binaryState::readBlock(is, "coverIds", ids.data(), n);
+            binaryState::readBlock(is, "coverCentres", centres.data(), n);
+            if (n && age < solidFractionInterval_)
+            {
+                coverAge_ = age;
+                coverIds_.transfer(ids);
+                restartCover_.transfer(centres);
+            }
+        }
+    );
     return true;
 }
 
@@ -733,7 +896,26 @@ bool Foam::lbmDemCoupling::writeState() const
     writeStateFile
     (
         "state", "couplingState",
-        [&](Ostream& os) { slaved_.write(os); }
+        [&](Ostream& os)
+        {
+            slaved_.write(os);
+
+            // A cover still kept at the next step: its step count, its
+            // particles and centres, for a restart to remake it
+            const bool keep =
+                coverAge_ < solidFractionInterval_
+             && imprint_->coverCentres().size() == coverIds_.size();
+            const vectorField& centres =
+                keep ? imprint_->coverCentres() : vectorField::null();
+            const labelList& ids = keep ? coverIds_ : labelList::null();
+            os.writeEntry("coverSteps", keep ? coverAge_ : solidFractionInterval_);
+            os.writeEntry("coverParticles", ids.size());
+            binaryState::writeBlock(os, "coverIds", ids.cdata(), ids.size());
+            binaryState::writeBlock
+            (
+                os, "coverCentres", centres.cdata(), centres.size()
+            );
+        }
     );
     return true;
 }

@@ -68,6 +68,7 @@ Usage
     particleMotion      free;           // or fixed
     subCycles           auto;           // DEM steps per lattice step, or n
     slavedFluid         implicit;       // or lagged
+    solidFractionInterval 1;            // lattice steps per new geometry
     \endverbatim
 
     \table
@@ -92,6 +93,16 @@ Usage
                         (see slavedFluidInertia); lagged: its inertia comes
                         with the next lattice step's force, which makes
                         dense frictional packings blow up | no  | implicit
+        solidFractionInterval | lattice steps between two computations
+                        of the spheres' cells and fractions; between
+                        them each sphere keeps the cells of the last one,
+                        with its present velocity and centre (an
+                        approximation that saves part of the imprint;
+                        its cost and error are in doc/performance.md).
+                        Serial runs only. A restart, and the watchdog's
+                        restore, compute the geometry afresh at their
+                        first step, so a restarted run is not the
+                        uninterrupted one bit for bit | no  | 1
     \endtable
 
 SourceFiles
@@ -156,6 +167,19 @@ class lbmDemCoupling
         //- Lubrication force on each fluid wall in the last step (N)
         List<vector> lubricationWallForce_;
 
+        //- Lattice steps per computed cover of the spheres, and the steps
+        //  the present cover has served; the particle ids of that cover
+        //  and, where the DEM has reordered the particles since, the
+        //  present index of each of its spheres (empty: the same order)
+        label solidFractionInterval_;
+        label coverAge_;
+        labelList coverIds_;
+        labelList coverOrder_;
+
+        //- The cover's centres (cells, in its order) read from a restart,
+        //  until its geometry is remade at the first step
+        vectorField restartCover_;
+
         //- In a decomposed lattice: the particle of each sphere imprinted
         //  on this process's block (periodic images across split
         //  directions are spheres of their own)
@@ -186,6 +210,14 @@ class lbmDemCoupling
         //- Imprint the particles of time t, each where it reaches this
         //  process's block
         void imprintParticles(const bool byPlanes);
+
+        //- Whether the last cover can serve this step: its age, and the
+        //  same particles (coverOrder_ set where reordered)
+        bool keepCover();
+
+        //- Values of the cover's spheres in the present particle order
+        template<class Type>
+        void toParticleOrder(Field<Type>& values) const;
 
         //- The hydrodynamic force and torque (lattice units) of the
         //  last step on each particle, summed over the blocks it reaches
@@ -284,7 +316,11 @@ public:
             virtual bool readState();
             virtual bool writeState() const;
             virtual void snapshot() { slavedSnapshot_ = slaved_; }
-            virtual void restoreSnapshot() { slaved_ = slavedSnapshot_; }
+            virtual void restoreSnapshot()
+            {
+                slaved_ = slavedSnapshot_;
+                coverAge_ = solidFractionInterval_;
+            }
 
             //- Momentum given to the slaved fluid and not yet returned
             //  (kg m/s): fluid + particles + this is conserved

@@ -26,6 +26,13 @@ Description
     velocity sum_p gamma_p (v_p + omega_p x r)/sum_p gamma_p, and each
     sphere the share gamma_p/sum gamma of the cell's force.
 
+    The geometry can be kept from an earlier step (imprintKept, for the
+    coupling's solidFractionInterval): the spheres' cells and fractions
+    stay where they were, and the solid velocity of each cell is that of
+    the sphere as it is now, about its present centre (v + omega x r with
+    r from the present centre, across the periodic wrap), and so is the
+    torque summed back.
+
     The solver's precision is a type: New() asks the solver for its
     solidExchange<Real> and makes the ParticleImprint<Real> that fits.
     Everything here is in lattice units (cell size 1, time step 1).
@@ -76,6 +83,10 @@ protected:
         label nCovered_;
         scalar solidVolume_;
 
+        //- With a kept cover: each sphere's centre in the cover less its
+        //  present centre (cells, nearest periodic image); empty otherwise
+        vectorField shift_;
+
 
     // Protected Member Functions
 
@@ -86,6 +97,13 @@ protected:
 
         //- nCovered_ and solidVolume_ from the planes', in plane order
         void sumPlaneStatistics();
+
+        //- Imprint the spheres of the cover (assigned or kept)
+        virtual void imprintCover(const bool byPlanes) = 0;
+
+        //- With a kept cover: the torques about the present centres, from
+        //  those about the cover's (T + shift x F)
+        void shiftTorques(const vectorField& force, vectorField& torque) const;
 
 
 public:
@@ -127,14 +145,40 @@ public:
         //  just after, so that the solid fields stay in the sweeping
         //  thread's cache (the solver takes them from here until forces()
         //  is called). Both give the same results, bit for bit
-        virtual void imprint
+        void imprint
         (
             const vectorField& x,
             const scalarField& R,
             const vectorField& v,
             const vectorField& omega,
             const bool byPlanes = false
-        ) = 0;
+        );
+
+        //- Imprint the spheres of the last imprint, in its order, now at
+        //  x with velocities v and omega, on the cells and fractions of
+        //  that imprint (an approximation: the geometry is skipped). The
+        //  solid velocity and the torques are taken about the present
+        //  centres x. Not for a decomposed lattice (the torque about the
+        //  present centre is taken of this block's sums only)
+        void imprintKept
+        (
+            const vectorField& x,
+            const vectorField& v,
+            const vectorField& omega,
+            const bool byPlanes = false
+        );
+
+        //- Compute the cover of spheres at x (cells) with radii R, as an
+        //  imprint there would, without imprinting it: a restart that
+        //  continues with a kept cover remakes it from the centres its
+        //  state holds, bit for bit
+        void remakeCover(const vectorField& x, const scalarField& R);
+
+        //- The last imprint kept the cover of an earlier one
+        bool kept() const { return cover_.kept(); }
+
+        //- The spheres of the last cover, in its order (cells)
+        const vectorField& coverCentres() const { return cover_.x(); }
 
         //- Hydrodynamic force and torque (lattice units) on each sphere
         //  of the last imprint from the solver's last step; with

@@ -91,6 +91,69 @@ struct imprintCase
 vectorField field1(const vector& v) { return vectorField(1, v); }
 scalarField field1(const scalar s) { return scalarField(1, s); }
 
+
+// Two solvers with one imprint each, on the same periodic box (24 cells)
+// and forcing, with nP random spheres, imprinted two ways and compared step
+// after step
+template<class Real>
+struct imprintPair
+{
+    vectorField x, v, w;
+    scalarField R;
+    latticeDomain domain;
+    autoPtr<solidFractionModel> fraction;
+    LbmSolver<D3Q15, Real> sA, sB;
+    ParticleImprint<Real> iA, iB;
+
+    imprintPair(const label nP, const unsigned seed, const label n = 24, const scalar tau = 0.8)
+    :
+        x(), v(), w(), R(),
+        domain(labelVector(n, n, n), {true, true, true}, {}),
+        fraction(model("planeCut")),
+        sA(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0)),
+        sB(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0)),
+        iA(sA, *fraction, particleImprint::weighting::NobleTorczynski, tau),
+        iB(sB, *fraction, particleImprint::weighting::NobleTorczynski, tau)
+    {
+        randomSpheres(n, nP, seed, x, R, v, w);
+    }
+
+    //- Both take a step after their imprints; the forces, the torques,
+    //  the covered cells and the fluid's moments must agree bit for bit.
+    //  Returns A's forces
+    vectorField stepAndCompare(const label step)
+    {
+        sA.step();
+        sB.step();
+        vectorField fA, tA, fB, tB;
+        iA.forces(fA, tA);
+        iB.forces(fB, tB);
+
+        EXPECT_EQ(iA.nCovered(), iB.nCovered()) << "step " << step;
+        EXPECT_EQ(iA.solidVolume(), iB.solidVolume()) << "step " << step;
+        label fDiffer = 0, tDiffer = 0;
+        forAll(fA, p)
+        {
+            fDiffer += fA[p] != fB[p];
+            tDiffer += tA[p] != tB[p];
+        }
+        EXPECT_EQ(fDiffer, 0) << "spheres whose force differs, step " << step;
+        EXPECT_EQ(tDiffer, 0) << "spheres whose torque differs, step " << step;
+
+        scalarField rhoA, rhoB;
+        vectorField uA, uB;
+        sA.moments(rhoA, uA);
+        sB.moments(rhoB, uB);
+        label differ = 0;
+        forAll(rhoA, c)
+        {
+            differ += (rhoA[c] != rhoB[c]) || (uA[c] != uB[c]);
+        }
+        EXPECT_EQ(differ, 0) << "cells whose moments differ, step " << step;
+        return fA;
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -362,63 +425,25 @@ TEST(imprint, threadCountIndependent)
 template<class Real>
 void checkByPlanes()
 {
-    const label n = 24;
-    const scalar tau = 0.8;
-    const label nP = 30;
-    vectorField x, v, w;
-    scalarField R;
-    randomSpheres(n, nP, 11, x, R, v, w);
-
-    latticeDomain domain(labelVector(n, n, n), {true, true, true}, {});
-    auto fraction = model("planeCut");
-    LbmSolver<D3Q15, Real> sA(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0));
-    LbmSolver<D3Q15, Real> sB(domain, {}, {1/tau, 1/tau}, vector(1e-6, 0, 0));
-    ParticleImprint<Real> iA(sA, *fraction, particleImprint::weighting::NobleTorczynski, tau);
-    ParticleImprint<Real> iB(sB, *fraction, particleImprint::weighting::NobleTorczynski, tau);
+    imprintPair<Real> t(30, 11);
+    vectorField& x = t.x;
+    const vectorField& v = t.v;
 
     for (label step = 0; step < 3; ++step)
     {
-        iA.imprint(x, R, v, w);
-        sA.step();
-        vectorField fA, tA;
-        iA.forces(fA, tA);
-
-        iB.imprint(x, R, v, w, true);
-        sB.step();
-        vectorField fB, tB;
-        iB.forces(fB, tB);
-
-        EXPECT_EQ(iA.nCovered(), iB.nCovered()) << "step " << step;
-        EXPECT_EQ(iA.solidVolume(), iB.solidVolume()) << "step " << step;
-        for (label p = 0; p < nP; ++p)
-        {
-            for (direction d = 0; d < 3; ++d)
-            {
-                ASSERT_EQ(fA[p][d], fB[p][d]) << "force of sphere " << p << ", step " << step;
-                ASSERT_EQ(tA[p][d], tB[p][d]) << "torque of sphere " << p << ", step " << step;
-            }
-        }
+        t.iA.imprint(x, t.R, v, t.w);
+        t.iB.imprint(x, t.R, v, t.w, true);
+        const vectorField fA = t.stepAndCompare(step);
         EXPECT_GT(mag(fA[0]), 0) << "the spheres feel the fluid";
 
-        scalarField rhoA, rhoB;
-        vectorField uA, uB;
-        sA.moments(rhoA, uA);
-        sB.moments(rhoB, uB);
-        label differ = 0;
-        forAll(rhoA, c)
-        {
-            differ += (rhoA[c] != rhoB[c]) || (uA[c] != uB[c]);
-        }
-        EXPECT_EQ(differ, 0) << "cells whose moments differ, step " << step;
-
         // The fields asked for afterwards are the imprint's
-        const latticeGrid& g = sA.grid();
+        const latticeGrid& g = t.sA.grid();
         label gDiffer = 0;
         for (int z = 0; z < g.nz; ++z)
         for (int y = 0; y < g.ny; ++y)
         for (int xi = 0; xi < g.nx; ++xi)
         {
-            gDiffer += iA.coveredFraction(xi, y, z) != iB.coveredFraction(xi, y, z);
+            gDiffer += t.iA.coveredFraction(xi, y, z) != t.iB.coveredFraction(xi, y, z);
         }
         EXPECT_EQ(gDiffer, 0) << "cells whose sum of fractions differs";
 
@@ -531,6 +556,115 @@ TEST(Imprint, rowsWithoutSolidTakeThePlainCollision)
             EXPECT_GT(nPlainRows, 400);
         }
     }
+}
+
+
+// A kept cover of spheres that have not moved is the imprint, bit for bit:
+// the stored rows and fractions hand the same sums, with the velocities of
+// each step, by planes during the sweep
+TEST(Imprint, keptCoverOfSpheresAtRestIsTheImprint)
+{
+    imprintPair<double> t(30, 17);
+    const vectorField& x = t.x;
+    const scalarField& R = t.R;
+    vectorField& v = t.v;
+    vectorField& w = t.w;
+
+    for (label step = 0; step < 4; ++step)
+    {
+        t.iA.imprint(x, R, v, w, true);
+        if (step == 0)
+        {
+            t.iB.imprint(x, R, v, w, true);
+        }
+        else
+        {
+            t.iB.imprintKept(x, v, w, true);
+        }
+        EXPECT_EQ(t.iB.kept(), step > 0);
+        t.stepAndCompare(step);
+
+        // New velocities each step, the same spheres' places
+        v *= -1.3;
+        w *= 0.7;
+    }
+}
+
+
+// A sphere that moved (here across the periodic wrap in x) keeps the cells
+// of its cover; their solid velocity is its rigid motion about its present
+// centre, and so is the torque summed back (the force is the cover's)
+TEST(Imprint, keptCoverTakesThePresentCentre)
+{
+    const label n = 24;
+    const scalar R = 4.2;
+    const vector c0(0.4, 12.2, 12.1);
+    const vector c1(n - 0.3, 12.4, 12.0);   // moved by (-0.7, 0.2, -0.1)
+    const vector v(0.01, -0.02, 0.005), w(0.003, -0.001, 0.002);
+
+    imprintCase kept(n, "planeCut"), fresh(n, "planeCut");
+    kept.imprint.imprint(field1(c0), field1(R), field1(vector::zero), field1(vector::zero));
+    kept.imprint.imprintKept(field1(c1), field1(v), field1(w));
+    fresh.imprint.imprint(field1(c0), field1(R), field1(v), field1(w));
+
+    // r from the present centre, the nearest periodic image
+    auto arm = [&](const int x, const int y, const int z)
+    {
+        vector r(vector(x + 0.5, y + 0.5, z + 0.5) - c1);
+        for (direction d = 0; d < 3; ++d)
+        {
+            r[d] -= n*std::round(r[d]/n);
+        }
+        return r;
+    };
+
+    const latticeGrid& g = kept.solver.grid();
+    const std::ptrdiff_t bs = g.blockSize;
+    const double* s = kept.solver.solidFieldData();
+    double* F = kept.solver.solidForceData();
+    double* Ff = fresh.solver.solidForceData();
+    label nInside = 0, nCells = 0;
+    vector fSum(Zero), tSum(Zero);
+    for (int z = 0; z < g.nz; ++z)
+    for (int y = 0; y < g.ny; ++y)
+    for (int x = 0; x < g.nx; ++x)
+    {
+        const std::ptrdiff_t idx = g.index(x, y, z);
+        const vector f(std::sin(0.3*x + 0.1*z), std::cos(0.2*y), std::sin(0.5*z - 0.2*x));
+        for (direction d = 0; d < 3; ++d)
+        {
+            F[d*bs + idx] = f[d];
+            Ff[d*bs + idx] = f[d];
+        }
+        const scalar gamma = kept.imprint.coveredFraction(x, y, z);
+        ASSERT_EQ(gamma, fresh.imprint.coveredFraction(x, y, z)) << "the cover's cells";
+        if (gamma <= 0)
+        {
+            continue;
+        }
+        ++nCells;
+        fSum += f;
+        tSum += arm(x, y, z) ^ f;
+        if (gamma == 1.0)
+        {
+            ++nInside;
+            const vector us = v + (w ^ arm(x, y, z));
+            for (direction d = 0; d < 3; ++d)
+            {
+                ASSERT_NEAR(s[(d + 1)*bs + idx], us[d], 1e-15)
+                    << "solid velocity at (" << x << " " << y << " " << z << ")";
+            }
+        }
+    }
+    EXPECT_GT(nInside, 150);
+
+    vectorField fk, tk, ff, tf;
+    kept.imprint.forces(fk, tk);
+    fresh.imprint.forces(ff, tf);
+    EXPECT_EQ(fk[0], ff[0]) << "the force is the cover's";
+    EXPECT_LT(mag(fk[0] - fSum), 1e-12*nCells);
+    EXPECT_LT(mag(tk[0] - tSum), 1e-12*nCells*R) << "torque about the present centre";
+    EXPECT_GT(mag(tk[0] - tf[0]), 1e-3*mag(tSum)) << "and not about the cover's";
 }
 
 

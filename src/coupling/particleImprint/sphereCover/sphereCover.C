@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "sphereCover.H"
+#include "error.H"
 #include <cmath>
 #include <algorithm>
 
@@ -222,7 +223,8 @@ Foam::coupling::sphereCover::sphereCover
     omega_(),
     R_(),
     planes_(),
-    partStart_(1, 0)
+    partStart_(1, 0),
+    kept_(false)
 {}
 
 
@@ -240,6 +242,7 @@ void Foam::coupling::sphereCover::assign
     R_ = R;
     v_ = v;
     omega_ = omega;
+    kept_ = false;
 
     const int nz = grid_.nz;
     const label nP = x.size();
@@ -274,6 +277,24 @@ void Foam::coupling::sphereCover::assign
         }
         partStart_[p + 1] = q;
     }
+}
+
+
+void Foam::coupling::sphereCover::keep
+(
+    const vectorField& v,
+    const vectorField& omega
+)
+{
+    if (v.size() != x_.size() || omega.size() != x_.size())
+    {
+        FatalErrorInFunction
+            << "Velocities of " << v.size() << " spheres for a cover of "
+            << x_.size() << abort(FatalError);
+    }
+    v_ = v;
+    omega_ = omega;
+    kept_ = true;
 }
 
 

@@ -21,6 +21,11 @@ Description
     of the last cover, from which the covered fraction of any cell can be
     read back exactly (the same sums, in the same order).
 
+    A cover can be kept (keep): the next covers hand the stored rows and
+    fractions again, with new velocities, and skip the geometry. The
+    coupling's solidFractionInterval uses this to recompute the geometry
+    only every few lattice steps, an approximation.
+
     Lattice units: cell size 1, centres from the lower corner of the box.
 
 SourceFiles
@@ -120,6 +125,9 @@ private:
         //  one per plane it overlaps
         std::vector<label> partStart_;
 
+        //- The planes hand the stored geometry again (keep)
+        bool kept_;
+
 
     // Private Member Functions
 
@@ -188,6 +196,15 @@ public:
                 const vectorField& omega
             );
 
+            //- Keep the geometry of the last cover (the spheres where
+            //  assign put them) with new velocities, in the same order:
+            //  coverPlane then hands each plane's stored rows and
+            //  fractions again, until the next assign
+            void keep(const vectorField& v, const vectorField& omega);
+
+            //- The geometry is the one of an earlier step (keep)
+            bool kept() const { return kept_; }
+
             const vectorField& x() const { return x_; }
             const scalarField& R() const { return R_; }
             const vectorField& v() const { return v_; }
@@ -214,6 +231,9 @@ public:
 
             const lbm::latticeGrid& grid() const { return grid_; }
             bool periodic(const direction d) const { return periodic_[d]; }
+
+            //- The whole lattice's planes (z of the spheres wraps on them)
+            int nzWhole() const { return nzWhole_; }
 
 
         // The covered fraction (valid once every plane is covered)

@@ -47,6 +47,22 @@ template<class RowFunc>
 void Foam::coupling::sphereCover::coverPlane(const int kk, RowFunc rowFunc)
 {
     planeData& plane = planes_[kk];
+    if (kept_)
+    {
+        // The stored rows and fractions, flagged as the cover flags them
+        for (const planePart& part : plane.parts)
+        {
+            const scalar* gRow = plane.gamma.data() + part.gamma0;
+            for (label q = part.row0; q < part.row1; ++q)
+            {
+                const rowSpan& row = plane.rows[q];
+                plane.rowHit[row.jj] = 1;
+                rowFunc(part, row, gRow);
+                gRow += row.i1 - row.i0 + 1;
+            }
+        }
+        return;
+    }
     plane.rows.clear();
     plane.gamma.clear();
     for (planePart& part : plane.parts)

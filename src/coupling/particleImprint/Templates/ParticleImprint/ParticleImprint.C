@@ -131,17 +131,9 @@ Foam::coupling::ParticleImprint<Real>::ParticleImprint
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class Real>
-void Foam::coupling::ParticleImprint<Real>::imprint
-(
-    const vectorField& x,
-    const scalarField& R,
-    const vectorField& v,
-    const vectorField& omega,
-    const bool byPlanes
-)
+void Foam::coupling::ParticleImprint<Real>::imprintCover(const bool byPlanes)
 {
     byPlanes_ = byPlanes;
-    cover_.assign(x, R, v, omega);
     fields_.prepare(omp_get_max_threads(), cover_.nParts());
 
     if (!byPlanes)
@@ -176,6 +168,7 @@ void Foam::coupling::ParticleImprint<Real>::forces
     {
         gather(force, torque, accumulate);
     }
+    shiftTorques(force, torque);
 }
 
 

@@ -58,6 +58,9 @@ class ParticleImprint
         //- Imprint every plane into the solver's lattice-wide fields
         void imprintAll();
 
+        //- Imprint the cover into the solver's fields, or by planes
+        virtual void imprintCover(const bool byPlanes);
+
         //- The parts' forces from the solver's lattice-wide forces
         void gather
         (
@@ -82,15 +85,6 @@ public:
 
 
     // Member Functions
-
-        virtual void imprint
-        (
-            const vectorField& x,
-            const scalarField& R,
-            const vectorField& v,
-            const vectorField& omega,
-            const bool byPlanes = false
-        );
 
         virtual void forces
         (
