@@ -867,11 +867,11 @@ bool Foam::lbmDemCoupling::readState()
             is.putBack(t);
             const label age = binaryState::readEntry<label>(is, "coverSteps");
             const label n = binaryState::readEntry<label>(is, "coverParticles");
-            if (n < 0)
+            if (n < 0 || age < 1)
             {
                 FatalIOErrorInFunction(is)
-                    << "coverParticles " << n << " is negative"
-                    << exit(FatalIOError);
+                    << "coverSteps " << age << " and coverParticles " << n
+                    << ": expected at least 1 and 0" << exit(FatalIOError);
             }
             labelList ids(n);
             vectorField centres(n);
