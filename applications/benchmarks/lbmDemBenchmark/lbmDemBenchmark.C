@@ -25,7 +25,9 @@ Description
     fluid steps (the mean over the coupled steps against the median
     fluid step), with the sum of the partially saturated fluid step and the
     DEM sub-steps: the least the ratio could be with an imprint and force
-    sums that cost nothing.
+    sums that cost nothing; and the range of the repeats' ratios, with the
+    number of repeats whose fluid-alone step strayed more than 30 % from
+    its median (a host disturbed by other work).
 
 Usage
     \b lbmDemBenchmark [OPTION]
@@ -294,6 +296,22 @@ int main(int argc, char *argv[])
             << split[1]/tAlone << ", forces " << split[2]/tAlone
             << ", particles " << split[3]/tAlone
             << "; fluid + particles " << (split[1] + split[3])/tAlone
+            << setprecision(6) << nl;
+
+        // The spread, and the repeats whose fluid-alone step strayed from
+        // its median (another process took the cores): their ratios are
+        // off, which the median absorbs while they are few
+        label disturbed = 0;
+        for (const double t : tFluid)
+        {
+            disturbed += (t > 1.3*tAlone || t < tAlone/1.3);
+        }
+        Info<< "# phi " << phi << " coupled/fluid over " << repeats
+            << " repeats: " << setprecision(3)
+            << *std::min_element(ratio.begin(), ratio.end()) << " to "
+            << *std::max_element(ratio.begin(), ratio.end())
+            << "; repeats with the fluid-alone step 30 % off its median: "
+            << disturbed << (disturbed ? " (a disturbed host)" : "")
             << setprecision(6) << nl;
 
         Info<< "phi " << phi << " cellsPerDiameter " << cells
