@@ -95,17 +95,25 @@ checkRange "$tau" 0.561 0.562 "tau at phi 0.60 (t_c/5.8 at the base group)"
 checkGrep base/log.shearCellSetup "t_c = 5.8 lattice steps, from phi 0.56 with friction" "the set-up says why"
 
 # High friction jams looser packings: with mu_p 1.0 the contact step from
-# phi 0.55 (there tau 0.8 was stopped), not below; with mu_p 0.5 not at 0.55
-setEntry $d phi 0.55
-setUp log.phi055 "phi 0.55"
-checkGrep base/log.phi055 "dense: at most 0.8 from phi 0.5" "phi 0.55, mu_p 0.5: no contact step"
-setEntry $d contact/mu 1.0
-setUp log.phi055mu1 "phi 0.55 with mu_p 1.0"
-checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.561 0.562 "tau at phi 0.55 with mu_p 1.0 (t_c/5.8)"
-checkGrep base/log.phi055mu1 "t_c = 5.8 lattice steps, from phi 0.55 with friction mu_p > 0.5" "phi 0.55, mu_p 1.0: the set-up says why"
-setEntry $d phi 0.54
-setUp log.phi054mu1 "phi 0.54 with mu_p 1.0"
-checkGrep base/log.phi054mu1 "dense: at most 0.8 from phi 0.5" "phi 0.54, mu_p 1.0: no contact step"
+# phi 0.55 (there tau 0.8 was stopped), not below; with mu_p 0.5 not at 0.55.
+# contactStep <phi> <mu_p> yes|no: whether the set-up takes it
+contactStep()
+{
+    local log="log.phi$1mu$2"
+    setEntry $d phi "$1"
+    setEntry $d contact/mu "$2"
+    setUp "$log" "phi $1 with mu_p $2"
+    if [ "$3" = yes ]
+    then
+        checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.561 0.562 "tau at phi $1 with mu_p $2 (t_c/5.8)"
+        checkGrep "base/$log" "t_c = 5.8 lattice steps, from phi 0.55 with friction mu_p > 0.5" "phi $1, mu_p $2: the set-up says why"
+    else
+        checkGrep "base/$log" "dense: at most 0.8 from phi 0.5" "phi $1, mu_p $2: no contact step"
+    fi
+}
+contactStep 0.55 0.5 no
+contactStep 0.55 1.0 yes
+contactStep 0.54 1.0 no
 setEntry $d contact/mu 0.5
 setEntry $d phi 0.60
 setUp log.shearCellSetup "phi 0.60"

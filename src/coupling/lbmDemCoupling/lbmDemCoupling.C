@@ -677,7 +677,8 @@ bool Foam::lbmDemCoupling::keepCover()
 template<class Type>
 void Foam::lbmDemCoupling::toParticleOrder(Field<Type>& values) const
 {
-    if (coverOrder_.empty() || !imprint_->kept())
+    // (a fresh imprint clears coverOrder_: only a kept cover is reordered)
+    if (coverOrder_.empty())
     {
         return;
     }
