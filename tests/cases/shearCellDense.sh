@@ -51,6 +51,27 @@ setEntry $d phi 0.62
 refusedBy log.phi062 "phi 0.62"
 checkGrep base/log.phi062 "above 0.6, the densest solid fraction measured" "phi 0.62 refused"
 
+# The plates' grip reaches the particle module: by default the plates'
+# contacts have the spheres' friction and no rolling resistance; wallMu and
+# wallRollingFriction set them, a negative one is refused with its entry
+setEntry $d phi 0.5
+setUp log.plates "phi 0.5"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry muWall -value)" 0.5 0.5 "the plates' friction by default (mu_p)"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry rollingFrictionWall -value)" 0 0 "the plates' rolling resistance by default"
+checkGrep base/log.plates "smooth plates at phi 0.5: .* contact \{ wallMu 10; wallRollingFriction 0.5; \}" "the set-up warns of smooth plates at phi 0.5"
+addEntry $d contact/wallMu 10
+addEntry $d contact/wallRollingFriction 0.5
+setUp log.grip "gripping plates"
+grep -q "smooth plates" base/log.grip && fail "gripping plates are warned of as smooth"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry muWall -value)" 10 10 "the plates' friction given"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry rollingFrictionWall -value)" 0.5 0.5 "the plates' rolling resistance given"
+checkGrep base/log.grip "plates: k_n x 4, friction 10, rolling resistance 0.5" "the set-up prints the plates"
+setEntry $d contact/wallRollingFriction -1
+refusedBy log.negRolling "wallRollingFriction -1"
+checkGrep base/log.negRolling "'wallRollingFriction' = -1" "the negative rolling resistance refused with its entry"
+removeEntry $d contact/wallMu
+removeEntry $d contact/wallRollingFriction
+
 # A slow point, mapped, whose contacts would need tau below tauMin: refused
 # with the cells per diameter that resolve them, which then work
 setEntry $d phi 0.60

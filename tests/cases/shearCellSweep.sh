@@ -66,7 +66,7 @@ note "ok: resumed, done points kept, the killed point finished"
 # with its reason
 t=sweep/results.dat
 [ -f $t ] || fail "no results table"
-head -1 $t | grep -q "^# group point phi gammaDot Dmax mu muP seed eta_r eta_r_err tau tau_err P mu_e I_v C_max Z strain steady Re_p kappa Re_sim tauLB steps wallTime status$" \
+head -1 $t | grep -q "^# group point phi gammaDot Dmax mu muP seed eta_r eta_r_err tau tau_err P mu_e I_v C_max Z shearRatio strain steady Re_p kappa Re_sim tauLB steps wallTime status$" \
     || fail "the table's columns: $(head -1 $t)"
 ncol=$(head -1 $t | wc -w); ncol=$((ncol - 1))
 awk -v n=$ncol '!/^#/ && NF != n { bad = 1 } END { exit bad }' $t || fail "rows without $ncol columns"

@@ -96,6 +96,26 @@ else
     grep -q "gnuplot not found" log.study || fail "no word about the missing gnuplot"
 fi
 
+# The points whose middle hardly shears (shearRatio < 0.5) are counted
+# and named, those without a value (nan: run before the column existed)
+# left out; a table without the column has no such line
+grep -q "^Shear in the middle" log.base && fail "a shear line without a shearRatio column"
+awk 'NR == 1 { print $0 " shearRatio"; next } /^#/ { print; next }
+     { r = ($1 == "base" && $3 > 0.56) ? 0.1 : 1
+       if ($1 == "base" && !done && $3 < 0.3) { r = "nan"; done = 1 }
+       print $0 " " r }' results.dat > shear.dat
+plugs=$(awk '$1 == "base" && $NF == "ok" && $3 > 0.56' results.dat | wc -l)
+measured=$(( $(awk '$1 == "base" && $NF == "ok"' results.dat | wc -l) - 1 ))
+[ "$plugs" -gt 0 ] || fail "the synthetic table has no base point above phi 0.56"
+suspensionScaling -study shear.dat -group base -output shear > log.shear 2>&1 \
+    || fail "suspensionScaling on the table with shearRatio failed: $(tail -5 log.shear)"
+checkGrep log.shear "^Shear in the middle half of the gap .* below 0.5 of the plates' rate at $plugs of $measured points: phi 0\.5[6-9]" \
+    "the plug points counted ($plugs of $measured) and named"
+cmp <(tail -3 log.base) <(tail -3 log.shear) > /dev/null \
+    || fail "the shearRatio column changed the results: $(tail -3 log.shear)"
+awk '!/^#/ && NF && $NF == 0.1 { n++ } END { exit !(n == '"$plugs"') }' shear/base/flowCurves.dat \
+    || fail "flowCurves.dat does not carry the shearRatio column"
+
 # A table without eta_r_err is refused, naming the file and the column
 awk 'NR == 1 { $10 = "eta_r_error" } { print }' results.dat > bad.dat
 if suspensionScaling -study bad.dat > log.bad 2>&1

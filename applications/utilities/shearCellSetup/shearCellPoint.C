@@ -61,6 +61,23 @@ void Foam::shearCellPoint::read(const dictionary& dict)
         " pressed on them penetrates the first fluid cells less)"
     );
 
+    // The plates' grip. Smooth frictional plates (the default: their
+    // contacts as the spheres') let a dense packing slide on them as a
+    // block: at phi 0.58-0.60 the middle of the gap shears at under 1 %
+    // of the plates' rate and mu_e is 0.09-0.18. Friction 10 with rolling
+    // resistance 0.5 on the plates' contacts grips the first layer, the
+    // gap shears and mu_e is 0.36 (doc/study.md, "The plates' grip")
+    wallMu = inputChecks::getScalarOrDefault
+    (
+        cd, "wallMu", muP, 0, GREAT, false,
+        "Friction coefficient of the plates' contacts (default mu)"
+    );
+    wallRollingFriction = inputChecks::getScalarOrDefault
+    (
+        cd, "wallRollingFriction", 0, 0, GREAT, false,
+        "Rolling resistance mu_r of the plates' contacts (default 0)"
+    );
+
     gammaDot = inputChecks::getPositive(dict, "gammaDot", "Shear rate (1/s)");
     box = inputChecks::get<vector>(dict, "box", "Box lengths (Lx Ly Lz) in Dmax");
     cellsPerDiameter = inputChecks::getScalar
@@ -182,7 +199,8 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             tauNote =
                 "t_c = " + Foam::name(contactSteps) + " lattice steps, from"
                 " phi " + Foam::name(jammedPhiOf()) + " with friction"
-              + (muP > highFriction ? " mu_p > " + Foam::name(highFriction) : "");
+              + (muP > highFriction ? " mu_p > " + Foam::name(highFriction) : "")
+              + (wallRollingFriction > 0 ? " and plates that grip" : "");
         }
         if (phi >= densePhi && tau > denseTauMax)
         {
@@ -309,6 +327,20 @@ void Foam::shearCellPoint::refuseTau
 
 void Foam::shearCellPoint::checkStability(const dictionary& dict) const
 {
+    if (phi >= 0.5 && wallRollingFriction == 0)
+    {
+        WarningInFunction
+            << "smooth plates at phi " << phi << ": measured at the base"
+            << " group (6 D_p box, 1056 1/s), the middle half of the gap"
+            << " sheared at 0.22 of the plates' rate at phi 0.5, 0.15 at"
+            << " 0.56 and under 0.03 from 0.58, the packing sliding on a"
+            << " plate as a block; tau/gammaDot is then not the"
+            << " suspension's viscosity (doc/study.md, \"The plates'"
+            << " grip\"). Plates that grip: contact { wallMu 10;"
+            << " wallRollingFriction 0.5; }; the function object"
+            << " bulkShearRate (the results' shearRatio) measures how much"
+            << " of the gap shears" << endl;
+    }
     if (muP == 0)
     {
         return;
@@ -438,6 +470,8 @@ void Foam::shearCellPoint::writeValues(Ostream& os) const
     os.writeEntry("mu", muSim);
     os.writeEntry("kn", knSim);
     os.writeEntry("knWall", wallKnFactor*knSim);
+    os.writeEntry("muWall", wallMu);
+    os.writeEntry("rollingFrictionWall", wallRollingFriction);
     os.writeEntry("dx", dx);
     os.writeEntry("tau", tau);
     os.writeEntry("L", Lm);
@@ -475,6 +509,8 @@ void Foam::shearCellPoint::print(Ostream& os) const
         << "    k_n = " << kn << " N/m ("
         << knRef << " (D_p/" << Dref << ")^" << knExponent
         << "), e = " << restitution << ", mu_p = " << muP << nl
+        << "    plates: k_n x " << wallKnFactor << ", friction " << wallMu
+        << ", rolling resistance " << wallRollingFriction << nl
         << "    box " << box << " D_p = " << L() << " m, plates at +-"
         << U << " m/s" << nl
         << "Dimensionless groups" << nl

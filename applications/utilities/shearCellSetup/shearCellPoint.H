@@ -57,6 +57,8 @@ public:
         label seed;
         scalar knRef, Dref, knExponent, restitution, muP;
         scalar wallKnFactor;        //!< plates' stiffness over kn
+        scalar wallMu;              //!< plates' contact friction
+        scalar wallRollingFriction; //!< plates' rolling resistance
         scalar gammaDot;
         vector box;                 //!< box lengths in Dmax
         scalar cellsPerDiameter;
@@ -99,7 +101,9 @@ public:
         //  above highFriction jams looser packings: with mu_p 1.0 phi 0.55
         //  was stopped by the density at the contacts at tau 0.8 at 100,
         //  330 and 1056 1/s (phi 0.54 ran), so there it is
-        //  jammedPhiHighFriction
+        //  jammedPhiHighFriction; so it is with plates that grip (rolling
+        //  resistance on their contacts): phi 0.55 with mu_p 0.5 was
+        //  stopped by the density at 33 and 100 1/s at tau 0.8
         static constexpr scalar jammedPhi = 0.56;
         static constexpr scalar highFriction = 0.5;
         static constexpr scalar jammedPhiHighFriction = 0.55;
@@ -167,7 +171,8 @@ public:
         //- The solid fraction from which this point's friction jams
         scalar jammedPhiOf() const
         {
-            return muP > highFriction ? jammedPhiHighFriction : jammedPhi;
+            return muP > highFriction || wallRollingFriction > 0
+              ? jammedPhiHighFriction : jammedPhi;
         }
 
         //- Frictional and at least jammedPhiOf(): the lattice step

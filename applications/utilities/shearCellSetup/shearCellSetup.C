@@ -43,6 +43,10 @@ Usage
         restitution 0.7;
         mu          0.5;        // mu_p
         wallKnFactor 4;         // the plates' stiffness over kn (default 4)
+        wallMu      0.5;        // the plates' contact friction (default mu)
+        wallRollingFriction 0;  // and rolling resistance (default 0); with
+                                // 10 and 0.5 the plates grip a dense
+                                // packing instead of letting it slide
     }
     gammaDot        1056;       // 1/s
     box             (8 8 8);    // in Dmax; plates on z, periodic x, y

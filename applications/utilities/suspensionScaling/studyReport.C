@@ -144,7 +144,7 @@ void Foam::studyReport::writeFlowCurves
     os  << "# Flow curves of " << a.series().name()
         << ", one block (index) per phi\n"
         << "# phi gammaDot tau tau_err eta_r eta_r_err inv_eta_r C_max"
-        << " packings\n";
+        << " packings shearRatio\n";
     for (const flowCurve& c : curves)
     {
         for (std::size_t i = 0; i < c.size(); ++i)
@@ -153,7 +153,9 @@ void Foam::studyReport::writeFlowCurves
                 << c.tauErr[i] << ' ' << c.etaR[i] << ' ' << c.etaRErr[i]
                 << ' ' << 1/c.etaR[i] << ' '
                 << (c.Cmax.empty() ? std::string("NaN") : num(c.Cmax[i]))
-                << ' ' << (c.packings.empty() ? 1 : c.packings[i]) << '\n';
+                << ' ' << (c.packings.empty() ? 1 : c.packings[i]) << ' '
+                << (c.shearRatio.empty() ? std::string("NaN") : num(c.shearRatio[i]))
+                << '\n';
         }
         os  << "\n\n";
     }
@@ -764,6 +766,49 @@ void Foam::studyReport::writeStudy() const
 }
 
 
+void Foam::studyReport::printShear(const std::vector<flowCurve>& curves)
+{
+    // A point whose middle hardly shears measures a layer sliding at a
+    // plate: its tau/gammaDot is no bulk viscosity
+    const double plugBelow = 0.5;
+    std::size_t measured = 0, plugs = 0;
+    std::ostringstream where;
+    for (const flowCurve& c : curves)
+    {
+        std::size_t n = 0, p = 0;
+        for (const double r : c.shearRatio)
+        {
+            if (std::isfinite(r))
+            {
+                ++n;
+                p += (r < plugBelow);
+            }
+        }
+        measured += n;
+        plugs += p;
+        if (p)
+        {
+            where << (plugs == p ? ": phi " : ", ") << c.phi << " (" << p
+                << " of " << n << ')';
+        }
+    }
+    if (!measured)
+    {
+        return;
+    }
+    Info<< "Shear in the middle half of the gap (shearRatio, bulkShearRate):"
+        << " below " << plugBelow << " of the plates' rate at " << plugs
+        << " of " << measured << " points" << where.str().c_str() << nl;
+    if (plugs)
+    {
+        Info<< "    (there the middle moves nearly as one block and tau is the"
+            << " stress of a layer sliding at a plate: not the suspension's"
+            << " stress at gammaDot, and above phi_d a lower bound of its"
+            << " yield stress)" << nl;
+    }
+}
+
+
 void Foam::studyReport::print(const studyAnalysis& a) const
 {
     const studySeries& s = a.series();
@@ -781,6 +826,8 @@ void Foam::studyReport::print(const studyAnalysis& a) const
         Info<< ", " << s.skipped() << " rows of the group not ok (skipped)";
     }
     Info<< nl;
+
+    printShear(s.curves());
 
     int fixedN = 0;
     for (const herschelBulkley& f : a.herschelBulkleyFits())

@@ -13,7 +13,8 @@ Description
     Per series, into <dir>/<series>/:
     \verbatim
     flowCurves.dat          phi gammaDot tau tau_err eta_r eta_r_err
-                            inv_eta_r C_max packings, one block per phi
+                            inv_eta_r C_max packings shearRatio, one block
+                            per phi
     herschelBulkley.dat     the fit per phi (intervals: one standard error)
     herschelBulkleyCurves.dat   the fitted tau(gammaDot), one block per phi
     curvature.dat           a b c c_err bend bend_err slope_low per phi
@@ -173,6 +174,13 @@ class studyReport
 
         //- The results of one series on Info
         void print(const suspensionAnalysis::studyAnalysis& a) const;
+
+        //- On Info: the points whose middle moves nearly as a plug
+        //  (shearRatio below 0.5), if the table has the column
+        static void printShear
+        (
+            const std::vector<suspensionAnalysis::flowCurve>& curves
+        );
 
 
 public:

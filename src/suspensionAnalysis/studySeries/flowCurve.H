@@ -39,6 +39,11 @@ struct flowCurve
     //- C_max per point; empty when the table has no C_max column
     std::vector<double> Cmax;
 
+    //- Shear rate in the middle of the gap over the plates' rate per
+    //  point (the table's shearRatio); empty when the table has no such
+    //  column, NaN for a row without it (a point run before it existed)
+    std::vector<double> shearRatio;
+
     //- The packings (seeds) averaged into each point; empty: one each
     std::vector<double> packings;
 

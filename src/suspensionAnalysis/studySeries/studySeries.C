@@ -56,6 +56,7 @@ double positive
 std::vector<flowCurve> curvesOf(const resultsTable& t, const parameterSet& set)
 {
     const bool hasCmax = t.found("C_max");
+    const bool hasShear = t.found("shearRatio");
     std::vector<flowCurve> curves;
     for (const std::size_t r : set.rows)
     {
@@ -79,6 +80,14 @@ std::vector<flowCurve> curvesOf(const resultsTable& t, const parameterSet& set)
         if (hasCmax)
         {
             it->Cmax.push_back(positive(t, r, "C_max", true));
+        }
+        if (hasShear)
+        {
+            it->shearRatio.push_back
+            (
+                t.text(r, "shearRatio") == "nan"
+              ? std::nan("") : t.value(r, "shearRatio")
+            );
         }
     }
     return curves;
@@ -140,6 +149,10 @@ void averagePackings(flowCurve& c)
         if (!c.Cmax.empty())
         {
             m.Cmax.push_back(mean(c.Cmax, i, j));
+        }
+        if (!c.shearRatio.empty())
+        {
+            m.shearRatio.push_back(mean(c.shearRatio, i, j));
         }
         double n = 0;
         for (std::size_t k = i; k < j; ++k)
@@ -222,6 +235,7 @@ Foam::suspensionAnalysis::studySeries::studySeries
         permute(c.etaR);
         permute(c.etaRErr);
         permute(c.Cmax);
+        permute(c.shearRatio);
         permute(c.packings);
         averagePackings(c);
     }
