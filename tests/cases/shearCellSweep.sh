@@ -100,13 +100,13 @@ echo "$slow" | awk -v e="${expectEta% *}" -v f="$full" '
     { split(f, F)
       d = $9 - e; if (d < 0) d = -d
       if (d > 1e-6*e) { print "eta_r " $9 " not the window mean " e; exit 1 }
-      if ($18 != 20) { print "strain " $18 " not 20"; exit 1 }
-      r = $25 - F[25]/3; if (r < -0.051 || r > 0.051) { print "wall time " $25 " not 20/60 of " F[25]; exit 1 }
+      if ($19 != 20) { print "strain " $19 " not 20"; exit 1 }
+      r = $26 - F[26]/3; if (r < -0.051 || r > 0.051) { print "wall time " $26 " not 20/60 of " F[26]; exit 1 }
       if ($9 == F[9]) { print "eta_r the same as over the whole run"; exit 1 }
       if ($NF != "ok") { print "status " $NF; exit 1 } }' > log.windowCheck \
     || fail "the windowed row of the slow point: $(cat log.windowCheck): $slow"
 [ "$(grep -c ' window_beyond_run$' $w)" -eq 4 ] \
-    || fail "the 4 tiny points should end before the window: $(grep '^tiny' $w | awk '{ print $2, $18, $NF }' | tr '\n' ' ')"
+    || fail "the 4 tiny points should end before the window: $(grep '^tiny' $w | awk '{ print $2, $19, $NF }' | tr '\n' ' ')"
 cmp -s results.beforeWindow $t || fail "the windowed collection changed results.dat"
 msg=$(shearCellSweep -case base -collect -window 20 10 2>&1) && fail "a window from 20 to 10 was accepted"
 echo "$msg" | grep -q "two strains with 0 <= from < to (got '20' '10')" || fail "the message for a bad window: $msg"
