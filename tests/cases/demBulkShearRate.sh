@@ -64,6 +64,18 @@ checkRange "$4" 0.24999999 0.25000001 "shearRatio against a/gammaDot = 0.25"
 checkRange "$5" 0.14999999 0.15000001 "plugVelocity against b/|dU| = 0.15"
 checkRange "$6" "$nBulk" "$nBulk" "spheres in the middle half"
 
+# One height in the middle (bulkFraction 0.05: the layer at z = H/2
+# alone): no slope, so not a number rather than a ratio of 0 (a plug)
+rm -rf o && cp -r c o && rm -rf o/postProcessing o/[1-9]*
+setEntry o/system/controlDict functions/shear/bulkFraction 0.05
+runCase o || fail "the run with bulkFraction 0.05 failed, see o/log.lbmDemFoam"
+set -- $(grep -v '^#' o/postProcessing/shear/0/shear.dat | tail -1)
+case "$3 $4" in
+    *[nN][aA][nN]*[nN][aA][nN]*) note "ok: one height in the middle gives gammaDotBulk $3, shearRatio $4" ;;
+    *) fail "one height in the middle: gammaDotBulk $3, shearRatio $4, expected nan" ;;
+esac
+checkRange "$6" 16 16 "spheres in the middle layer"
+
 # Refusals, before any step
 expectRefused()
 {

@@ -97,15 +97,16 @@ else
 fi
 
 # The points whose middle hardly shears (shearRatio < 0.5) are counted
-# and named, those without a value (nan: run before the column existed)
-# left out; a table without the column has no such line
+# and named, those without a value (nan: run before the column existed,
+# or no slope; -nan as C++ streams may write it) left out; a table
+# without the column has no such line
 grep -q "^Shear in the middle" log.base && fail "a shear line without a shearRatio column"
 awk 'NR == 1 { print $0 " shearRatio"; next } /^#/ { print; next }
      { r = ($1 == "base" && $3 > 0.56) ? 0.1 : 1
-       if ($1 == "base" && !done && $3 < 0.3) { r = "nan"; done = 1 }
+       if ($1 == "base" && done < 2 && $3 < 0.3) { r = done ? "-nan" : "nan"; done++ }
        print $0 " " r }' results.dat > shear.dat
 plugs=$(awk '$1 == "base" && $NF == "ok" && $3 > 0.56' results.dat | wc -l)
-measured=$(( $(awk '$1 == "base" && $NF == "ok"' results.dat | wc -l) - 1 ))
+measured=$(( $(awk '$1 == "base" && $NF == "ok"' results.dat | wc -l) - 2 ))
 [ "$plugs" -gt 0 ] || fail "the synthetic table has no base point above phi 0.56"
 suspensionScaling -study shear.dat -group base -output shear > log.shear 2>&1 \
     || fail "suspensionScaling on the table with shearRatio failed: $(tail -5 log.shear)"

@@ -802,9 +802,9 @@ void Foam::studyReport::printShear(const std::vector<flowCurve>& curves)
     if (plugs)
     {
         Info<< "    (there the middle moves nearly as one block and tau is the"
-            << " stress of a layer sliding at a plate: not the suspension's"
-            << " stress at gammaDot, and above phi_d a lower bound of its"
-            << " yield stress)" << nl;
+            << " stress of a layer or band that slides, at a plate or"
+            << " within the gap: not the suspension's stress at gammaDot,"
+            << " and above phi_d a lower bound of its yield stress)" << nl;
     }
 }
 

@@ -31,6 +31,19 @@ struct parameterSet
 };
 
 
+//- A cell written as not a number ("nan", "-nan", "NaN": the forms C++
+//  streams and awk write)
+bool notANumber(std::string s)
+{
+    if (!s.empty() && (s[0] == '-' || s[0] == '+'))
+    {
+        s.erase(0, 1);
+    }
+    std::transform(s.begin(), s.end(), s.begin(), ::tolower);
+    return s == "nan";
+}
+
+
 //- A cell that must be > 0 (or >= 0 with zeroAllowed)
 double positive
 (
@@ -85,7 +98,7 @@ std::vector<flowCurve> curvesOf(const resultsTable& t, const parameterSet& set)
         {
             it->shearRatio.push_back
             (
-                t.text(r, "shearRatio") == "nan"
+                notANumber(t.text(r, "shearRatio"))
               ? std::nan("") : t.value(r, "shearRatio")
             );
         }

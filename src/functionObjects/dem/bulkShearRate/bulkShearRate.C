@@ -134,7 +134,9 @@ Foam::scalarList Foam::functionObjects::bulkShearRate::sample() const
 
     const scalar dU = mag(Utop_ - Ubottom_);
     const scalar gammaDot = dU/H;
-    scalar slope = 0, plug = 0;
+    // No slope without two heights in the middle: not a number, not 0 (a
+    // ratio of 0 would read as a plug)
+    scalar slope = std::nan(""), plug = std::nan("");
     if (n > 0)
     {
         const scalar zMean = sz/sw;
@@ -150,7 +152,12 @@ Foam::scalarList Foam::functionObjects::bulkShearRate::sample() const
                 szu += w*(z - zMean)*((c.v[i] & e_) - uMean);
             }
         }
-        slope = szz > 0 ? szu/szz : 0;
+        // (heights within 1e-9 H of each other are one: their spread is
+        // round-off of the mean)
+        if (szz > sw*sqr(1e-9*H))
+        {
+            slope = szu/szz;
+        }
         plug = (uMean - (0.5*(Utop_ + Ubottom_) & e_))/dU;
     }
 

@@ -27,7 +27,10 @@ Description
       0 for a profile symmetric about the middle, +-1/2 when the middle
       moves with the top or the bottom plate.
 
-    Means over the steps executed since the last write.
+    Means over the steps executed since the last write. With fewer than
+    two heights in the middle (no particle, or one) there is no slope:
+    gammaDotBulk and shearRatio are nan (and plugVelocity too with none),
+    not 0, which would read as a plug.
 
     Output: postProcessing/<name>/<startTime>/<name>.dat with columns
     \verbatim
