@@ -141,6 +141,30 @@ find sweep2/tiny -mindepth 2 -maxdepth 2 -name '[0-9]*' ! -name 0 | grep -q . \
     || fail "the stopped point wrote no state"
 note "ok: stopped by SIGTERM to the runner: the running point wrote its state, the other 2 did not start"
 
+# -status reads a sweep's progress without running it: the stopped point,
+# marked running again, is as far as its log's last step (its time over
+# its end time), the others wait. After a restart the log's own
+# percentage is of the run since the restart: a step at half the end time
+# logged as 7 % is at 50 %
+d=$(dirname "$(ls sweep2/tiny/*/log.lbmDemFoam)")
+p=${d#sweep2/}
+endT=$(awk '$1 == "endTime" { print $2 + 0 }' "$d/constant/shearCellValues")
+set -- $(grep '^Step [0-9]*  *t = ' "$d/log.lbmDemFoam" | tail -1)
+expectPc=$(awk -v t="$5" -v e="$endT" 'BEGIN { printf "%.3g", 100*t/e }')
+date +%s > "$d/running"
+status=$(shearCellSweep -case base -dict base/system/sweepDict2 -status 2>&1) \
+    || fail "-status failed: $status"
+echo "$status" | grep -q "0 done, 1 running, 0 failed, 2 waiting of 3" \
+    || fail "the -status line: $status"
+echo "$status" | grep -q "$p: $expectPc% after 0 min" \
+    || fail "the stopped point's progress should be $expectPc % (its last step at t = $5 of $endT s): $status"
+echo "Step 1  t = $(awk -v e="$endT" 'BEGIN { print e/2 }') s  (7%)  elapsed 1 s  left 1 s  (1 steps)" >> "$d/log.lbmDemFoam"
+status=$(shearCellSweep -case base -dict base/system/sweepDict2 -status 2>&1)
+rm -f "$d/running"
+echo "$status" | grep -q "$p: 50% after 0 min" \
+    || fail "a restarted point's progress should be 50 % (half its end time), not its run's 7 %: $status"
+note "ok: -status: 1 running at $expectPc % (and at 50 % for a restart's step logged as 7 %), 2 waiting"
+
 # More packings of some points of a group, in its directory; two groups
 # that make the same point, or a group part of none, are refused
 sed -e 's/^directory .*/directory "..\/sweep3";/' -e '/^    bad /d' -e '/^    slow /d' \
