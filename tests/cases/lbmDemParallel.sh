@@ -154,6 +154,69 @@ do
 done
 note "ok: restarted run's fluid, particle, contact and coupling states at $final bitwise equal to the uninterrupted one"
 
+# A serial state continued in parallel, and a parallel one serially,
+# through decomposeState: the serial run's half-way time split (1 1 2) and
+# continued on 2 processes ends with the serial run's particles and fluid,
+# bitwise; p112's half-way time joined and continued serially ends with the
+# serial run's state files, bitwise
+rm -rf sd; mkdir sd; cp -r p112/system p112/constant p112/0 sd/
+cp -r ser/$mid sd/
+setEntry sd/system/controlDict startFrom latestTime
+decomposeState -case sd > sd/log.decomposeState 2>&1 \
+    || fail "decomposeState failed: $(tail -5 sd/log.decomposeState)"
+checkGrep sd/log.decomposeState "Decomposing time $mid (.*) into 2 processors" "decomposeState took the latest time"
+runParallel sd 2 || fail "the decomposed serial state did not continue in parallel: $(tail -5 sd/log.lbmDemFoam)"
+checkGrep sd/log.lbmDemFoam "initial state: read .*processor0/$mid/fluid/state" "continued from processor0/$mid"
+cmp -s <(tail -1 ser/postProcessing/track/0/track.dat) <(tail -1 sd/postProcessing/track/$mid/track.dat) \
+    || fail "serial state continued in parallel: the particles at the end differ from the serial run's"
+"$vti" "sd/VTK/fluid_$final.pvti" U | sed 1,3d > p.txt || fail "cannot read sd's fluid pieces"
+"$vti" "ser/VTK/fluid_$final.vti" U | sed 1,3d > s.txt || fail "cannot read the serial fluid VTK"
+read d s < <(maxDiff s.txt p.txt 2 4)
+[ "$d" = "0.000e+00" ] || fail "serial state continued in parallel: the fluid velocity differs by $d"
+note "ok: the serial state at $mid decomposed and continued on 2 processes: particles and fluid at $final bitwise those of the serial run"
+
+rm -rf sr; mkdir sr; cp -r p112/system p112/constant p112/0 sr/
+for p in 0 1
+do
+    mkdir -p sr/processor$p
+    cp -r p112/processor$p/$mid sr/processor$p/
+done
+setEntry sr/system/controlDict startFrom latestTime
+decomposeState -case sr -reconstruct > sr/log.reconstruct 2>&1 \
+    || fail "decomposeState -reconstruct failed: $(tail -5 sr/log.reconstruct)"
+if decomposeState -case sr -reconstruct > sr/log.again 2>&1
+then
+    fail "a second -reconstruct over the time it wrote was not refused"
+fi
+checkGrep sr/log.again "sr/$mid.* exists already.*-overwrite" "the refusal to overwrite"
+rm -rf sr/processor*
+runCase sr || fail "the reconstructed state did not continue serially: $(tail -5 sr/log.lbmDemFoam)"
+for f in fluid/state particles/state particles/contacts coupling/state
+do
+    cmp -s ser/$final/$f sr/$final/$f \
+        || fail "parallel state continued serially: $final/$f differs from the serial run's"
+done
+note "ok: p112's state at $mid reconstructed and continued serially: fluid, particle, contact and coupling states at $final bitwise the serial run's"
+
+# Only the fluid is split: any other file that differs between the
+# processors is refused, with the file named
+rm -rf sb; mkdir sb; cp -r p221/system p221/constant p221/0 sb/
+for p in 0 1 2 3
+do
+    mkdir -p sb/processor$p
+    cp -r p221/processor$p/$mid sb/processor$p/
+done
+decomposeState -case sb -reconstruct > sb/log.reconstruct 2>&1 \
+    || fail "decomposeState -reconstruct of the 2 2 1 split failed: $(tail -5 sb/log.reconstruct)"
+rm -rf sb/$mid
+echo "// changed" >> sb/processor2/$mid/particles/contacts
+if decomposeState -case sb -reconstruct > sb/log.bad 2>&1
+then
+    fail "processors with different particle contacts were reconstructed"
+fi
+checkGrep sb/log.bad "processor2/$mid/particles/contacts.* differs from" "the refusal names the file that differs"
+note "ok: the 2 2 1 split reconstructed; a processor's file that differs is refused, named"
+
 # The kept geometry of solidFractionInterval is serial only: refused
 rm -rf k; mkdir k; cp -r p112/system p112/constant p112/0 k/
 addEntry k/constant/couplingProperties solidFractionInterval 2

@@ -217,11 +217,13 @@ note "ok: each process wrote its block of the last good state at $snap"
 runCase p112 && fail "a serial run beside a parallel run's states was accepted"
 checkGrep p112/log.lbmDemFoam "parallel run's state .*processor0/.*/fluid/state" "processor states refused in a serial run"
 checkGrep p112/log.lbmDemFoam "mpirun -np N lbmDemFoam -parallel" "refusal names the parallel command"
+checkGrep p112/log.lbmDemFoam "decomposeState -reconstruct" "refusal names the conversion"
 rm -rf bad; mkdir bad; cp -r ser/system ser/constant "ser/${times[1]}" bad/
 setEntry bad/system/controlDict startFrom latestTime
 decompose bad "(1 1 2)"
 runParallel bad 2 && fail "a parallel run from a serial state was accepted"
 checkGrep bad/log.lbmDemFoam "serial run's state .*${times[1]}/fluid/state" "serial state refused"
+checkGrep bad/log.lbmDemFoam "Convert it first: decomposeState" "refusal names the conversion"
 rm -rf "bad/${times[1]}"
 decompose bad "(1 1 4)"
 runParallel bad 2 && fail "numberOfSubdomains 4 on 2 processes was accepted"

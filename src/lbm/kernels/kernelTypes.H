@@ -56,6 +56,33 @@ struct latticeGrid
 };
 
 
+//- The padded grid of nx x ny x nz interior cells of values of valueSize
+//  bytes: every row starts on 64 bytes (one ghost before it), one ghost
+//  row and plane on each side, each direction's block rounded up to 64
+//  bytes. The layout of the populations, and of a state file's (the
+//  utility decomposeState maps one onto another)
+inline latticeGrid paddedGrid
+(
+    const int nx,
+    const int ny,
+    const int nz,
+    const std::size_t valueSize
+)
+{
+    const std::ptrdiff_t align = 64/std::ptrdiff_t(valueSize);
+    latticeGrid g;
+    g.nx = nx;
+    g.ny = ny;
+    g.nz = nz;
+    g.xo = align;
+    g.sx = ((align + nx + 1 + align - 1)/align)*align;
+    g.sy = ny + 2;
+    g.sz = nz + 2;
+    g.blockSize = ((g.sx*g.sy*g.sz + align - 1)/align)*align;
+    return g;
+}
+
+
 //- Relaxation rates of the two-relaxation-time collision
 template<class Real>
 struct relaxationRates

@@ -57,12 +57,33 @@ Foam::boxDecomposition Foam::boxDecomposition::read(const Time& runTime)
             false
         )
     );
+    return boxDecomposition(blocksOf(dict, Pstream::nProcs()), Pstream::myProcNo());
+}
 
-    const label nProcs = Pstream::nProcs();
+
+Foam::labelVector Foam::boxDecomposition::blocksOf
+(
+    const dictionary& dict,
+    const label nProcs
+)
+{
     const label nSub = inputChecks::get<label>
     (
         dict, "numberOfSubdomains", "The number of processes of the run"
     );
+    if (nProcs < 0)
+    {
+        if (nSub < 2)
+        {
+            inputChecks::fatal
+            (
+                dict, "numberOfSubdomains",
+                "numberOfSubdomains " + std::to_string(nSub) + ": a split"
+                " needs 2 processes at least"
+            );
+        }
+        return blocksOf(dict, nSub);
+    }
     if (nSub != nProcs)
     {
         inputChecks::fatal
@@ -125,7 +146,7 @@ Foam::boxDecomposition Foam::boxDecomposition::read(const Time& runTime)
         );
     }
 
-    return boxDecomposition(n, Pstream::myProcNo());
+    return n;
 }
 
 

@@ -55,6 +55,7 @@ namespace Foam
 {
 
 class Time;
+class dictionary;
 
 /*---------------------------------------------------------------------------*\
                        Class boxDecomposition Declaration
@@ -90,6 +91,10 @@ public:
     //  in a parallel run (checked against the process count), one block
     //  in a serial one
     static boxDecomposition read(const Time& runTime);
+
+    //- The blocks of a decomposeParDict, checked, for nProcs processes
+    //  (-1: as many as its numberOfSubdomains, at least 2)
+    static labelVector blocksOf(const dictionary& dict, const label nProcs);
 
 
     // Member Functions

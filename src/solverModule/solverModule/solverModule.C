@@ -126,16 +126,19 @@ void Foam::solverModule::refuseOtherRunsStates(const word& file) const
             << " run's state " << state << ", and this "
             << (parallel ? "parallel" : "serial") << " run starts from the"
             << " start time " << runTime_.timeName() << " without it." << nl
-            << "    Each kind of run continues its own states only ("
-            << "there is no utility that converts them): "
+            << "    Convert it first: "
             << (
                    parallel
-                 ? "continue this state with a serial run (lbmDemFoam),"
-                   " or remove the root case's time directories after the"
-                   " start time to start over in parallel"
-                 : "continue it in parallel (mpirun -np N lbmDemFoam"
-                   " -parallel, N as in system/decomposeParDict), or remove"
-                   " the processor* directories to start over serially"
+                 ? "decomposeState (the serial state into processor*/"
+                   " for system/decomposeParDict), then rerun; or continue"
+                   " it with a serial run (lbmDemFoam), or remove the root"
+                   " case's time directories after the start time to start"
+                   " over in parallel"
+                 : "decomposeState -reconstruct (the processors' state"
+                   " into the case), then rerun; or continue it in"
+                   " parallel (mpirun -np N lbmDemFoam -parallel, N as in"
+                   " system/decomposeParDict), or remove the processor*"
+                   " directories to start over serially"
                )
             << exit(FatalError);
     }

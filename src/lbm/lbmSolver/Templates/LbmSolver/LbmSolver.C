@@ -19,19 +19,7 @@ template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::setGrid()
 {
     const labelVector& n = domain_.localN();
-
-    // Align the start of every row to 64 bytes
-    constexpr std::ptrdiff_t align = 64/sizeof(Real);
-
-    grid_.nx = n.x();
-    grid_.ny = n.y();
-    grid_.nz = n.z();
-    grid_.xo = align;
-    grid_.sx = ((align + n.x() + 1 + align - 1)/align)*align;
-    grid_.sy = n.y() + 2;
-    grid_.sz = n.z() + 2;
-    grid_.blockSize =
-        ((grid_.sx*grid_.sy*grid_.sz + align - 1)/align)*align;
+    grid_ = paddedGrid(n.x(), n.y(), n.z(), sizeof(Real));
 }
 
 
@@ -977,8 +965,9 @@ void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
                 is, "blocks",
                 "a state written by a serial run (or a corrupt one): a"
                 " parallel run continues its own processor*/ states only."
-                "\n    Continue this state with a serial run, or start the"
-                " parallel run from the start time"
+                "\n    Convert a serial state with decomposeState, continue"
+                " it with a serial run, or start the parallel run from the"
+                " start time"
             )
         );
         const labelVector offset
@@ -992,7 +981,9 @@ void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
                 << blocks << "; this run splits the lattice into "
                 << dec.blocks() << " (system/" << boxDecomposition::dictName
                 << ")." << nl << "    Restart with the decomposition of the"
-                << " saved run" << exit(FatalIOError);
+                << " saved run, or change it: decomposeState -reconstruct,"
+                << " then decomposeState with the new one"
+                << exit(FatalIOError);
         }
     }
     const label steps = binaryState::readEntry<label>(is, "nSteps");
