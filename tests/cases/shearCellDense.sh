@@ -66,6 +66,22 @@ grep -q "smooth plates" base/log.grip && fail "gripping plates are warned of as 
 checkRange "$(foamDictionary base/constant/shearCellValues -entry muWall -value)" 10 10 "the plates' friction given"
 checkRange "$(foamDictionary base/constant/shearCellValues -entry rollingFrictionWall -value)" 0.5 0.5 "the plates' rolling resistance given"
 checkGrep base/log.grip "plates: k_n x 4, friction 10, rolling resistance 0.5" "the set-up prints the plates"
+# With plates that grip the contact time takes 10 lattice steps from phi
+# 0.59 (with 5.8 phi 0.59 at 100 1/s and 0.60 at 1056 1/s were stopped),
+# 5.8 below
+setEntry $d phi 0.59
+refusedBy log.grip059tau "tau 0.8 at phi 0.59 with plates that grip"
+checkGrep base/log.grip059tau "longer than t_c/10 .*" "tau 0.8 refused at phi 0.59 with grip on t_c/10"
+checkGrep base/log.grip059tau "stopped with t_c in 5.8 lattice steps .* and ran with 10" "the refusal names the measurement"
+setEntry $d lattice "{ tau auto; tauMin 0.506; }"
+setUp log.grip059 "gripping plates at phi 0.59"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.535 0.536 "tau at phi 0.59 with plates that grip (t_c/10)"
+checkGrep base/log.grip059 "t_c = 10 lattice steps, from phi 0.59 with friction and plates that grip" "phi 0.59 with grip: the set-up says why"
+setEntry $d phi 0.58
+setUp log.grip058 "gripping plates at phi 0.58"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.561 0.562 "tau at phi 0.58 with plates that grip (t_c/5.8)"
+checkGrep base/log.grip058 "t_c = 5.8 lattice steps, from phi 0.55 with friction and plates that grip" "phi 0.58 with grip: the set-up says why"
+setEntry $d phi 0.5
 setEntry $d contact/wallRollingFriction -1
 refusedBy log.negRolling "wallRollingFriction -1"
 checkGrep base/log.negRolling "'wallRollingFriction' = -1" "the negative rolling resistance refused with its entry"

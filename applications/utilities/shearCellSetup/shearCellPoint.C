@@ -123,9 +123,10 @@ void Foam::shearCellPoint::read(const dictionary& dict)
     );
     contactSteps = inputChecks::getScalarOrDefault
     (
-        ld, "contactSteps", jammed() ? jammedContactSteps : 0, 0, 1000, false,
+        ld, "contactSteps", defaultContactSteps(), 0, 1000, false,
         "Smallest contact time t_c in lattice steps (default 5.8 from phi"
-        " 0.56 with friction, from 0.55 with mu_p above 0.5, 0: none)"
+        " 0.56 with friction, from 0.55 with mu_p above 0.5 or plates that"
+        " grip, 10 from 0.59 with plates that grip, 0: none)"
     );
     tauMin = inputChecks::getScalarOrDefault(ld, "tauMin", 0.55, 0.505, 1.5);
     tauMax = inputChecks::getScalarOrDefault(ld, "tauMax", 1.0, tauMin, 1.5);
@@ -198,7 +199,13 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             tau = tauC;
             tauNote =
                 "t_c = " + Foam::name(contactSteps) + " lattice steps, from"
-                " phi " + Foam::name(jammedPhiOf()) + " with friction"
+                " phi "
+              + Foam::name
+                (
+                    contactSteps == gripContactSteps && wallRollingFriction > 0
+                  ? gripJammedPhi : jammedPhiOf()
+                )
+              + " with friction"
               + (muP > highFriction ? " mu_p > " + Foam::name(highFriction) : "")
               + (wallRollingFriction > 0 ? " and plates that grip" : "");
         }
@@ -285,6 +292,13 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             << " spheres' contacts, at 100, 330 and 1056 1/s, where the"
             << " watchdog stops runs (0.2); with 5.8 by 0.13-0.18"
             << " (doc/stability.md)." << nl;
+        if (wallRollingFriction > 0 && phi >= gripJammedPhi - 1e-9)
+        {
+            os  << "    With plates that grip, phi 0.59 at 100 1/s and 0.60"
+                << " at 1056 1/s were stopped with t_c in 5.8 lattice steps"
+                << " (the density at a contact, an overlap of 0.2 D) and ran"
+                << " with 10." << nl;
+        }
         refuseTau(ld, os.str(), tauC);
     }
     if (softJammed() && tau > softTauMax*(1 + 1e-9))

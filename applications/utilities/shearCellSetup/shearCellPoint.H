@@ -109,6 +109,17 @@ public:
         static constexpr scalar jammedPhiHighFriction = 0.55;
         static constexpr scalar jammedContactSteps = 5.8;
 
+        //- With plates that grip, from gripJammedPhi the lattice step is at
+        //  most t_c/gripContactSteps: at phi 0.59 at 100 1/s (6 D_p box,
+        //  seed 1) t_c in 5.8 steps was stopped at strain 0.6 by the
+        //  density at a contact (0.83-1.22 rho0, lattice Mach 0.13), and
+        //  phi 0.60 at 1056 1/s at strain 1.6 by an overlap of 0.2 D; with
+        //  10 both ran to strain 3 (largest overlap 0.13 and 0.16 D, no
+        //  density excursion beyond 0.2), and phi 0.59 at 330 and 0.60 at
+        //  100 1/s ran with either (eta_r within 11 % and 1.3 %)
+        static constexpr scalar gripJammedPhi = 0.59;
+        static constexpr scalar gripContactSteps = 10;
+
         //- From this solid fraction the chosen tau is at most denseTauMax
         //  (at tau 1.0 in a 6 D_p box phi 0.55 failed at strain 0.78 and
         //  0.58 at 0.6; at tau 0.8 phi 0.55 ran to strain 1 and 0.58 to
@@ -178,6 +189,18 @@ public:
         //- Frictional and at least jammedPhiOf(): the lattice step
         //  resolves the contacts (jammedContactSteps)
         bool jammed() const { return muP > 0 && phi >= jammedPhiOf(); }
+
+        //- The default contactSteps: jammedContactSteps when jammed,
+        //  gripContactSteps from gripJammedPhi with plates that grip
+        scalar defaultContactSteps() const
+        {
+            if (!jammed())
+            {
+                return 0;
+            }
+            return wallRollingFriction > 0 && phi >= gripJammedPhi - 1e-9
+              ? gripContactSteps : jammedContactSteps;
+        }
 
         //- Jammed with contacts soft enough to need tau <= softTauMax
         bool softJammed() const

@@ -60,7 +60,8 @@ Usage
                                 // contactSteps 5.8: a lattice step of at
                                 // most t_c/5.8 (default from phi 0.56
                                 // with friction, 0.55 with mu_p above
-                                // 0.5, else 0: none)
+                                // 0.5 or plates that grip, 10 from 0.59
+                                // with plates that grip, else 0: none)
                                 // (tau auto: chosen, the default)
     similarity      { Re 0.3; phiMax 0.55; }  // optional: Stokes-limit
                                 // similarity, up to phiMax (default 0.55)
@@ -74,7 +75,10 @@ Usage
     at the contacts at tau 0.8 at 100-1056 1/s, phi 0.54 ran) (with the
     contact time t_c 1.2 lattice steps, phi 0.57-0.60 stray from the
     fluid's density by up to 0.20-0.33 at the spheres' contacts, at 100,
-    330 and 1056 1/s; with 5.8 by 0.13-0.18); denser than
+    330 and 1056 1/s; with 5.8 by 0.13-0.18); with plates that grip
+    from phi 0.55, and t_c/10 from 0.59 (with 5.8, phi 0.59 at 100 1/s was
+    stopped by the density at a contact and 0.60 at 1056 1/s by an
+    overlap of 0.2 D; with 10 both ran to strain 3); denser than
     phi 0.60 (the densest measured) is refused unless stabilityCheck is
     off; from phi 0.5 the chosen tau is at most 0.8, and from phi 0.56
     with friction and soft contacts (kappa 3.5e4-1.5e5) at most 0.55 (at
