@@ -133,14 +133,23 @@ done
 ls p221/VTK/particles*.vtp.series > /dev/null 2>&1 || fail "no particle VTK series in the parallel case's VTK/"
 note "ok: particles' VTK written once, in the case's VTK/"
 
+# caseFrom <parallel case> <new case> [time]: the case's inputs and, with
+# a time, each processor's directory of that time
+caseFrom()
+{
+    rm -rf "$2"; mkdir "$2"; cp -r "$1/system" "$1/constant" "$1/0" "$2/"
+    [ -n "$3" ] || return 0
+    local p
+    for p in "$1"/processor*
+    do
+        mkdir -p "$2/${p##*/}"
+        cp -r "$p/$3" "$2/${p##*/}/"
+    done
+}
+
 # Restart from the processor directories of the half-way time: bitwise
 mid=${times[0]}
-rm -rf r; mkdir r; cp -r p112/system p112/constant p112/0 r/
-for p in 0 1
-do
-    mkdir -p r/processor$p
-    cp -r p112/processor$p/$mid r/processor$p/
-done
+caseFrom p112 r $mid
 setEntry r/system/controlDict startFrom latestTime
 runParallel r 2 || fail "restarted parallel run failed: $(tail -5 r/log.lbmDemFoam)"
 checkGrep r/log.lbmDemFoam "initial state: read .*processor0/$mid/fluid/state" "restarted from processor0/$mid"
@@ -159,7 +168,7 @@ note "ok: restarted run's fluid, particle, contact and coupling states at $final
 # continued on 2 processes ends with the serial run's particles and fluid,
 # bitwise; p112's half-way time joined and continued serially ends with the
 # serial run's state files, bitwise
-rm -rf sd; mkdir sd; cp -r p112/system p112/constant p112/0 sd/
+caseFrom p112 sd
 cp -r ser/$mid sd/
 setEntry sd/system/controlDict startFrom latestTime
 decomposeState -case sd > sd/log.decomposeState 2>&1 \
@@ -175,12 +184,7 @@ read d s < <(maxDiff s.txt p.txt 2 4)
 [ "$d" = "0.000e+00" ] || fail "serial state continued in parallel: the fluid velocity differs by $d"
 note "ok: the serial state at $mid decomposed and continued on 2 processes: particles and fluid at $final bitwise those of the serial run"
 
-rm -rf sr; mkdir sr; cp -r p112/system p112/constant p112/0 sr/
-for p in 0 1
-do
-    mkdir -p sr/processor$p
-    cp -r p112/processor$p/$mid sr/processor$p/
-done
+caseFrom p112 sr $mid
 setEntry sr/system/controlDict startFrom latestTime
 decomposeState -case sr -reconstruct > sr/log.reconstruct 2>&1 \
     || fail "decomposeState -reconstruct failed: $(tail -5 sr/log.reconstruct)"
@@ -200,12 +204,7 @@ note "ok: p112's state at $mid reconstructed and continued serially: fluid, part
 
 # Only the fluid is split: any other file that differs between the
 # processors is refused, with the file named
-rm -rf sb; mkdir sb; cp -r p221/system p221/constant p221/0 sb/
-for p in 0 1 2 3
-do
-    mkdir -p sb/processor$p
-    cp -r p221/processor$p/$mid sb/processor$p/
-done
+caseFrom p221 sb $mid
 decomposeState -case sb -reconstruct > sb/log.reconstruct 2>&1 \
     || fail "decomposeState -reconstruct of the 2 2 1 split failed: $(tail -5 sb/log.reconstruct)"
 rm -rf sb/$mid
@@ -218,7 +217,7 @@ checkGrep sb/log.bad "processor2/$mid/particles/contacts.* differs from" "the re
 note "ok: the 2 2 1 split reconstructed; a processor's file that differs is refused, named"
 
 # The kept geometry of solidFractionInterval is serial only: refused
-rm -rf k; mkdir k; cp -r p112/system p112/constant p112/0 k/
+caseFrom p112 k
 addEntry k/constant/couplingProperties solidFractionInterval 2
 if runParallel k 2
 then

@@ -200,11 +200,7 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             tauNote =
                 "t_c = " + Foam::name(contactSteps) + " lattice steps, from"
                 " phi "
-              + Foam::name
-                (
-                    contactSteps == gripContactSteps && wallRollingFriction > 0
-                  ? gripJammedPhi : jammedPhiOf()
-                )
+              + Foam::name(gripJammed() ? gripJammedPhi : jammedPhiOf())
               + " with friction"
               + (muP > highFriction ? " mu_p > " + Foam::name(highFriction) : "")
               + (wallRollingFriction > 0 ? " and plates that grip" : "");
@@ -292,7 +288,7 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
             << " spheres' contacts, at 100, 330 and 1056 1/s, where the"
             << " watchdog stops runs (0.2); with 5.8 by 0.13-0.18"
             << " (doc/stability.md)." << nl;
-        if (wallRollingFriction > 0 && phi >= gripJammedPhi - 1e-9)
+        if (gripJammed())
         {
             os  << "    With plates that grip, phi 0.59 at 100 1/s and 0.60"
                 << " at 1056 1/s were stopped with t_c in 5.8 lattice steps"

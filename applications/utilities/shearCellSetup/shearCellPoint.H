@@ -190,16 +190,24 @@ public:
         //  resolves the contacts (jammedContactSteps)
         bool jammed() const { return muP > 0 && phi >= jammedPhiOf(); }
 
+        //- Jammed between plates that grip from gripJammedPhi on: the
+        //  lattice step is at most t_c/gripContactSteps
+        bool gripJammed() const
+        {
+            return
+                jammed() && wallRollingFriction > 0
+             && phi >= gripJammedPhi - 1e-9;
+        }
+
         //- The default contactSteps: jammedContactSteps when jammed,
-        //  gripContactSteps from gripJammedPhi with plates that grip
+        //  gripContactSteps when gripJammed
         scalar defaultContactSteps() const
         {
             if (!jammed())
             {
                 return 0;
             }
-            return wallRollingFriction > 0 && phi >= gripJammedPhi - 1e-9
-              ? gripContactSteps : jammedContactSteps;
+            return gripJammed() ? gripContactSteps : jammedContactSteps;
         }
 
         //- Jammed with contacts soft enough to need tau <= softTauMax
