@@ -138,7 +138,7 @@ note "ok: particles' VTK written once, in the case's VTK/"
 caseFrom()
 {
     rm -rf "$2"; mkdir "$2"; cp -r "$1/system" "$1/constant" "$1/0" "$2/"
-    [ -n "$3" ] || return 0
+    [ -n "${3:-}" ] || return 0
     local p
     for p in "$1"/processor*
     do
