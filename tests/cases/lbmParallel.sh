@@ -118,6 +118,16 @@ decompose redec "(2 1 1)"
 runParallel redec 2 && fail "a restart with another decomposition was accepted"
 checkGrep redec/log.lbmDemFoam "saved state is block .* of a split \(1 1 2\); this run splits the lattice into \(2 1 1\)" "restart with another decomposition refused"
 
+# A processor's state copied into a serial case is refused, with the
+# conversion named
+rm -rf proc2ser; mkdir proc2ser; cp -r p112/system p112/constant proc2ser/
+cp -r "p112/processor1/${times[0]}" proc2ser/
+rm -f proc2ser/system/decomposeParDict
+setEntry proc2ser/system/controlDict startFrom latestTime
+runCase proc2ser && fail "a serial run from a processor's state was accepted"
+checkGrep proc2ser/log.lbmDemFoam "saved state is block \(0 0 [0-9]*\) of a split \(1 1 2\), written by a parallel run; this run is serial" "a processor's state refused by a serial run"
+checkGrep proc2ser/log.lbmDemFoam "decomposeState -reconstruct, or continue with mpirun -np 2" "the refusal names the conversion"
+
 # SIGTERM to mpirun: every process writes the same time and stops cleanly
 rm -rf sig; mkdir sig; cp -r p112/system p112/constant sig/
 setEntry sig/system/controlDict endTime 1

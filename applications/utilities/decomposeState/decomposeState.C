@@ -55,6 +55,7 @@ Usage
 #include "boxDecomposition.H"
 #include "binaryState.H"
 #include "kernelTypes.H"
+#include "lbmStateHeader.H"
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -67,40 +68,20 @@ using namespace Foam;
 namespace
 {
 
-//- A fluid state: the entries of LbmSolver::write and the populations as
-//  raw values
+//- A fluid state: its entries (those of LbmSolver::write) and the
+//  populations as raw values
 struct fluidState
+:
+    public lbm::lbmStateHeader
 {
-    word lattice;
-    word precision;
-    labelVector cells;              //!< the whole lattice
-    labelVector blocks{1, 1, 1};
-    labelVector offset{0, 0, 0};
-    label nSteps = 0;
-    List<vector> wallForces;
     labelVector size;               //!< this block's cells
     std::vector<char> values;       //!< Q blocks of the padded grid
-
-    std::size_t valueSize() const
-    {
-        return precision == "single" ? sizeof(float) : sizeof(double);
-    }
-
-    //- Q of DdQq
-    label Q() const
-    {
-        const auto q = lattice.find('Q');
-        return q == std::string::npos ? 0 : std::stoi(lattice.substr(q + 1));
-    }
 
     lbm::latticeGrid grid() const
     {
         return lbm::paddedGrid(size.x(), size.y(), size.z(), valueSize());
     }
 };
-
-
-const char* const fluidClass = "lbmState";
 
 
 //- The FoamFile class of a file, or empty if it has no header
@@ -148,33 +129,7 @@ fluidState readFluid(const fileName& path, const Time& runTime)
             << "Cannot read the fluid state " << path << exit(FatalIOError);
     }
     fluidState s;
-    s.lattice = binaryState::readEntry<word>(is, "lattice");
-    s.precision = binaryState::readEntry<word>(is, "precision");
-    s.cells = binaryState::readEntry<labelVector>(is, "cells");
-    word key;
-    is >> key;
-    if (key == "blocks")
-    {
-        is >> s.blocks;
-        binaryState::endStatement(is);
-        s.offset = binaryState::readEntry<labelVector>(is, "offset");
-        is >> key;
-    }
-    if (key != "nSteps")
-    {
-        FatalIOErrorInFunction(is)
-            << "Expected entry 'nSteps', found '" << key << "' in " << path
-            << exit(FatalIOError);
-    }
-    is >> s.nSteps;
-    binaryState::endStatement(is);
-    s.wallForces = binaryState::readEntry<List<vector>>(is, "wallForces");
-    if (s.Q() < 1 || (s.precision != "single" && s.precision != "double"))
-    {
-        FatalIOErrorInFunction(is)
-            << "Lattice " << s.lattice << " with precision " << s.precision
-            << " in " << path << ": not a fluid state" << exit(FatalIOError);
-    }
+    s.read(is);
 
     // This block's cells: those of the block that starts at its offset
     const boxDecomposition dec(s.blocks, 0);
@@ -216,17 +171,8 @@ void writeFluid
     mkDir(path.path());
     OFstream os(path, IOstream::BINARY);
     IOobject io(path.name(), timeName, path.path().name(), runTime);
-    io.writeHeader(os, fluidClass);
-    os.writeEntry("lattice", s.lattice);
-    os.writeEntry("precision", s.precision);
-    os.writeEntry("cells", s.cells);
-    if (s.blocks != labelVector(1, 1, 1))
-    {
-        os.writeEntry("blocks", s.blocks);
-        os.writeEntry("offset", s.offset);
-    }
-    os.writeEntry("nSteps", s.nSteps);
-    os.writeEntry("wallForces", s.wallForces);
+    io.writeHeader(os, lbm::lbmStateHeader::fileClass());
+    s.write(os);
     if (s.precision == "single")
     {
         writeValues<float>(os, s);
@@ -496,7 +442,7 @@ int main(int argc, char *argv[])
         {
             continue;
         }
-        if (headerClass(src0/f, runTime) == fluidClass)
+        if (headerClass(src0/f, runTime) == lbm::lbmStateHeader::fileClass())
         {
             ++nFluid;
             if (reconstruct)

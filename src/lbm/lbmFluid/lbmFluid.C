@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "lbmFluid.H"
+#include "lbmStateHeader.H"
 #include "stabilityGuard.H"
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
@@ -604,7 +605,7 @@ bool Foam::lbmFluid::writeState() const
 {
     writeStateFile
     (
-        "state", "lbmState",
+        "state", lbm::lbmStateHeader::fileClass(),
         [&](Ostream& os) { solver_->write(os); }
     );
 

@@ -6,6 +6,7 @@
 #include "LbmSolver.H"
 #include "error.H"
 #include "binaryState.H"
+#include "lbmStateHeader.H"
 #include "Pstream.H"
 #include "PstreamBuffers.H"
 #include <cmath>
@@ -935,16 +936,18 @@ void Foam::lbm::LbmSolver<L, Real>::restoreSnapshot()
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::write(Ostream& os) const
 {
-    os.writeEntry("lattice", word(L::name));
-    os.writeEntry("precision", precision());
-    os.writeEntry("cells", domain_.n());
+    lbmStateHeader h;
+    h.lattice = L::name;
+    h.precision = precision();
+    h.cells = domain_.n();
     if (domain_.decomposition().decomposed())
     {
-        os.writeEntry("blocks", domain_.decomposition().blocks());
-        os.writeEntry("offset", domain_.offset());
+        h.blocks = domain_.decomposition().blocks();
+        h.offset = domain_.offset();
     }
-    os.writeEntry("nSteps", nSteps_);
-    os.writeEntry("wallForces", wallForces_);
+    h.nSteps = nSteps_;
+    h.wallForces = wallForces_;
+    h.write(os);
     binaryState::writeBlock(os, "populations", f_.data(), f_.size());
 }
 
@@ -952,56 +955,59 @@ void Foam::lbm::LbmSolver<L, Real>::write(Ostream& os) const
 template<class L, class Real>
 void Foam::lbm::LbmSolver<L, Real>::read(Istream& is)
 {
-    const word lattice(binaryState::readEntry<word>(is, "lattice"));
-    const word prec(binaryState::readEntry<word>(is, "precision"));
-    const labelVector cells(binaryState::readEntry<labelVector>(is, "cells"));
+    lbmStateHeader h;
+    h.read(is);
     const boxDecomposition& dec = domain_.decomposition();
-    if (dec.decomposed())
-    {
-        const labelVector blocks
-        (
-            binaryState::readEntry<labelVector>
-            (
-                is, "blocks",
-                "a state written by a serial run (or a corrupt one): a"
-                " parallel run continues its own processor*/ states only."
-                "\n    Convert a serial state with decomposeState, continue"
-                " it with a serial run, or start the parallel run from the"
-                " start time"
-            )
-        );
-        const labelVector offset
-        (
-            binaryState::readEntry<labelVector>(is, "offset")
-        );
-        if (blocks != dec.blocks() || offset != domain_.offset())
-        {
-            FatalIOErrorInFunction(is)
-                << "The saved state is block " << offset << " of a split "
-                << blocks << "; this run splits the lattice into "
-                << dec.blocks() << " (system/" << boxDecomposition::dictName
-                << ")." << nl << "    Restart with the decomposition of the"
-                << " saved run, or change it: decomposeState -reconstruct,"
-                << " then decomposeState with the new one"
-                << exit(FatalIOError);
-        }
-    }
-    const label steps = binaryState::readEntry<label>(is, "nSteps");
-    wallForces_ = binaryState::readEntry<List<vector>>(is, "wallForces");
-
-    if (lattice != L::name || prec != precision() || cells != domain_.n())
+    if (dec.decomposed() && !h.decomposed())
     {
         FatalIOErrorInFunction(is)
-            << "The saved state is for lattice " << lattice << ", precision "
-            << prec << ", cells " << cells << "; the case selects "
-            << L::name << ", " << precision() << ", " << domain_.n() << nl
+            << "A state written by a serial run (or a corrupt one): a"
+            << " parallel run continues its own processor*/ states only."
+            << nl << "    Convert a serial state with decomposeState,"
+            << " continue it with a serial run, or start the parallel run"
+            << " from the start time" << exit(FatalIOError);
+    }
+    if (!dec.decomposed() && h.decomposed())
+    {
+        FatalIOErrorInFunction(is)
+            << "The saved state is block " << h.offset << " of a split "
+            << h.blocks << ", written by a parallel run; this run is"
+            << " serial." << nl << "    Join the processors' states with"
+            << " decomposeState -reconstruct, or continue with mpirun -np "
+            << h.blocks.x()*h.blocks.y()*h.blocks.z()
+            << " lbmDemFoam -parallel" << exit(FatalIOError);
+    }
+    if (h.blocks != dec.blocks() || h.offset != domain_.offset())
+    {
+        FatalIOErrorInFunction(is)
+            << "The saved state is block " << h.offset << " of a split "
+            << h.blocks << "; this run splits the lattice into "
+            << dec.blocks() << " (system/" << boxDecomposition::dictName
+            << ")." << nl << "    Restart with the decomposition of the"
+            << " saved run, or change it: decomposeState -reconstruct,"
+            << " then decomposeState with the new one"
+            << exit(FatalIOError);
+    }
+    wallForces_ = h.wallForces;
+
+    if
+    (
+        h.lattice != L::name || h.precision != precision()
+     || h.cells != domain_.n()
+    )
+    {
+        FatalIOErrorInFunction(is)
+            << "The saved state is for lattice " << h.lattice
+            << ", precision " << h.precision << ", cells " << h.cells
+            << "; the case selects " << L::name << ", " << precision()
+            << ", " << domain_.n() << nl
             << "    Restart with the settings of the saved run, or start"
             << " from the start time" << exit(FatalIOError);
     }
 
     binaryState::readBlock(is, "populations", f_.data(), f_.size());
 
-    nSteps_ = steps;
+    nSteps_ = h.nSteps;
     snapshotSteps_ = -1;
 }
 
