@@ -133,20 +133,6 @@ done
 ls p221/VTK/particles*.vtp.series > /dev/null 2>&1 || fail "no particle VTK series in the parallel case's VTK/"
 note "ok: particles' VTK written once, in the case's VTK/"
 
-# caseFrom <parallel case> <new case> [time]: the case's inputs and, with
-# a time, each processor's directory of that time
-caseFrom()
-{
-    rm -rf "$2"; mkdir "$2"; cp -r "$1/system" "$1/constant" "$1/0" "$2/"
-    [ -n "${3:-}" ] || return 0
-    local p
-    for p in "$1"/processor*
-    do
-        mkdir -p "$2/${p##*/}"
-        cp -r "$p/$3" "$2/${p##*/}/"
-    done
-}
-
 # Restart from the processor directories of the half-way time: bitwise
 mid=${times[0]}
 caseFrom p112 r $mid

@@ -88,12 +88,7 @@ compareToSerial $c ser19
 for k in 0 1
 do
     r="restart$k"
-    rm -rf "$r"; mkdir "$r"; cp -r p112/system p112/constant "$r"/
-    for p in 0 1
-    do
-        mkdir -p "$r/processor$p"
-        cp -r "p112/processor$p/${times[$k]}" "$r/processor$p/"
-    done
+    caseFrom p112 "$r" "${times[$k]}"
     setEntry "$r/system/controlDict" startFrom latestTime
     runParallel "$r" 2 || fail "$r: restarted run failed: $(tail -5 "$r/log.lbmDemFoam")"
     checkGrep "$r/log.lbmDemFoam" "initial state: read .*processor0/${times[$k]}/fluid/state" \
@@ -107,12 +102,7 @@ do
 done
 
 # Another decomposition than the saved run's is refused at the restart
-rm -rf redec; mkdir redec; cp -r p112/system p112/constant redec/
-for p in 0 1
-do
-    mkdir -p redec/processor$p
-    cp -r "p112/processor$p/${times[0]}" redec/processor$p/
-done
+caseFrom p112 redec "${times[0]}"
 setEntry redec/system/controlDict startFrom latestTime
 decompose redec "(2 1 1)"
 runParallel redec 2 && fail "a restart with another decomposition was accepted"
@@ -120,7 +110,7 @@ checkGrep redec/log.lbmDemFoam "saved state is block .* of a split \(1 1 2\); th
 
 # A processor's state copied into a serial case is refused, with the
 # conversion named
-rm -rf proc2ser; mkdir proc2ser; cp -r p112/system p112/constant proc2ser/
+caseFrom p112 proc2ser
 cp -r "p112/processor1/${times[0]}" proc2ser/
 rm -f proc2ser/system/decomposeParDict
 setEntry proc2ser/system/controlDict startFrom latestTime
