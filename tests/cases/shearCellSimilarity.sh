@@ -7,7 +7,10 @@
 # plus the largest systematic difference measured in doc/study.md (0.5 %);
 # the mapped point says so in its row and costs a third of the steps. A
 # point denser than the similarity's phiMax is not mapped; a dense point
-# with soft plates is refused.
+# with soft plates is refused. A point whose flow about the particles the
+# lattice does not resolve (Re_p/n above 2.8, run directly) is refused
+# with the cells per diameter that would take it; a short inertial point
+# samples its particle measures often enough to average them.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -65,6 +68,31 @@ then
 fi
 checkGrep base/log.softPlates "plates only 1 times as stiff as the spheres" "soft plates at phi 0.58 refused"
 checkGrep base/log.softPlates "entry 'wallKnFactor'" "the refusal names the entry"
+
+# An inertial point (D_p 8.931 mm in 2.06 Pa s): at 1056 1/s Re_p 47.6,
+# 7.9 per cell at 6 cells per D_p, is refused before anything runs
+setEntry $d phi 0.3
+setEntry $d contact/wallKnFactor 4
+setEntry $d Dmax 8.931e-3
+setEntry $d mu 2.06
+setEntry $d gammaDot 1056
+if (cd base && shearCellSetup > log.inertial 2>&1)
+then
+    fail "Re_p 47.6 at 6 cells per D_p was accepted"
+fi
+checkGrep base/log.inertial "Re_p/n = 7.9" "Re_p/n 7.9 refused"
+checkGrep base/log.inertial "entry 'gammaDot'" "the refusal names the entry"
+n=$(sed -n 's/.*Use cellsPerDiameter \([0-9]*\) or more.*/\1/p' base/log.inertial)
+[ -n "$n" ] || fail "the refusal names no cellsPerDiameter"
+# at 330 1/s (Re_p 14.9, 2.5 per cell) it is accepted; at its 208 lattice
+# steps per unit strain it samples C_max, the bulk shear and Z
+# more often than every 50 steps, 40 times over the window at least
+setEntry $d gammaDot 330
+(cd base && shearCellSetup > log.inertial330 2>&1) || fail "Re_p 14.9 at 6 cells per D_p was refused: $(tail -5 base/log.inertial330)"
+v=base/constant/shearCellValues
+read k s e a <<< "$(for x in sampleInterval stepsPerStrain endTime averageFrom; do foamDictionary $v -entry $x -value; done | tr '\n' ' ')"
+awk -v k=$k -v s=$s -v e=$e -v a=$a -v g=330 'BEGIN { w = (e - a)*g*s; printf "    %d steps between samples, %.0f steps in the window\n", k, w; exit !(k < 50 && w/k >= 40) }' \
+    || fail "sampleInterval $k at $s steps per unit strain"
 
 echo "PASS"
 #------------------------------------------------------------------------------

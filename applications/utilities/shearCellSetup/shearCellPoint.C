@@ -351,6 +351,36 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
             << " bulkShearRate (the results' shearRatio) measures how much"
             << " of the gap shears" << endl;
     }
+    // Re/n with the similarity's Re_sim where it maps the point
+    const scalar cellRe = (s < 1 ? ReSim : Rep)/cellsPerDiameter;
+    if (cellRe > maxCellReynolds)
+    {
+        OStringStream os;
+        os  << "Re_p/n = " << cellRe << " (Re_p " << (s < 1 ? ReSim : Rep)
+            << (s < 1 ? " simulated, " : " run directly, ")
+            << cellsPerDiameter << " cells per D_p) is above "
+            << maxCellReynolds << ": the flow about the particles is not"
+            << " resolved on the lattice." << nl
+            << "    Measured (D_p 8.931 mm in 2.06 Pa s, phi 0.1-0.46, 8-12"
+            << " cells per D_p, 6 D_p box): at phi 0.1 the block error of"
+            << " eta_r is 0.3-0.4 % up to Re_p/n 2.7 and 2-4 % at 3.0-3.4;"
+            << " from 3.6 eta_r comes out wrong (negative at phi 0.1) or"
+            << " the fluid runs away, with the plates' lattice Mach number"
+            << " 0.1 and 0.05 alike (doc/stability.md)." << nl
+            << "    Use cellsPerDiameter "
+            << label(std::ceil(cellsPerDiameter*cellRe/maxCellReynolds))
+            << " or more, a lower gammaDot, or a higher mu";
+        if (!stabilityCheck)
+        {
+            WarningInFunction
+                << os.str().c_str() << nl
+                << "    Run as asked (stabilityCheck off)" << endl;
+        }
+        else
+        {
+            inputChecks::fatal(dict, "gammaDot", os.str());
+        }
+    }
     if (muP == 0)
     {
         return;
@@ -493,6 +523,7 @@ void Foam::shearCellPoint::writeValues(Ostream& os) const
     os.writeEntry("endTime", endTime());
     os.writeEntry("writeInterval", endTime()/4);
     os.writeEntry("averageFrom", averageFrom/gammaDot);
+    os.writeEntry("sampleInterval", sampleInterval());
     os.writeEntry("steadyWindow", steadyWindow/gammaDot);
     os.writeEntry("steadyTolerance", steadyTolerance);
 
@@ -564,7 +595,9 @@ void Foam::shearCellPoint::print(Ostream& os) const
         << "Run" << nl
         << "    strain " << endStrain << " (averages from " << averageFrom
         << "): " << label(std::ceil(endStrain*stepsPerStrain))
-        << " lattice steps, end time " << endTime() << " s" << nl;
+        << " lattice steps, end time " << endTime() << " s; clusters,"
+        << " bulk shear and coordination every " << sampleInterval()
+        << " steps" << nl;
     if (steadyWindow > 0)
     {
         os  << "    stops early once the mean eta_r of the last "

@@ -93,6 +93,14 @@ public:
         //  5.8 lattice steps); denser points are refused
         static constexpr scalar maxMeasuredPhi = 0.60;
 
+        //- Largest Re/n, the simulated particle Reynolds number over the
+        //  cells per diameter (the Reynolds number of the flow about the
+        //  particles on one cell): measured at D_p 8.931 mm in 2.06 Pa s,
+        //  phi 0.1-0.46, 8-12 cells per D_p: at phi 0.1 the block error of
+        //  eta_r is 0.3-0.4 % up to 2.7, 2-4 % at 3.0-3.4; from 3.6 eta_r
+        //  is wrong or the fluid runs away (doc/stability.md)
+        static constexpr scalar maxCellReynolds = 2.8;
+
         //- From this frictional solid fraction the lattice step is at most
         //  t_c/jammedContactSteps: at phi 0.57-0.60 the fluid's density at
         //  the spheres' contacts strayed by up to 0.20-0.33 with t_c 1.2
@@ -178,6 +186,18 @@ public:
         scalar H() const { return Dmax*box.z(); }
 
         scalar endTime() const { return endStrain/gammaDot; }
+
+        //- Lattice steps between the samples of the particles' measures
+        //  (clusters, bulk shear rate, coordination): 50, or fewer where
+        //  the averaging window would hold fewer than 40 samples (the
+        //  block average needs 20; an inertial point runs 400 lattice
+        //  steps per unit strain)
+        label sampleInterval() const
+        {
+            const scalar windowSteps =
+                (endStrain - averageFrom)*stepsPerStrain;
+            return max(label(1), min(label(50), label(windowSteps/40)));
+        }
 
         //- The solid fraction from which this point's friction jams
         scalar jammedPhiOf() const
