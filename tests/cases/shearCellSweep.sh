@@ -19,7 +19,7 @@ FoamFile { version 2.0; format ascii; class dictionary; object sweepDict; }
 groups
 {
     tiny    { phi (0.1 0.2); gammaDot (528 1056); }
-    bad     { phi 0.1; gammaDot 1e7; }          // Ma far above 0.1 at tau 0.8
+    bad     { phi 0.1; gammaDot 1e7; }          // Re_p/n 475, far above 2.8
     slow    { phi 0.1; gammaDot 1056; endStrain 60; }  // outlasts the tiny ones
 }
 pointsAtATime   2;
@@ -72,7 +72,7 @@ ncol=$(head -1 $t | wc -w); ncol=$((ncol - 1))
 awk -v n=$ncol '!/^#/ && NF != n { bad = 1 } END { exit bad }' $t || fail "rows without $ncol columns"
 [ "$(grep -vc '^#' $t)" -eq 6 ] || fail "expected 6 rows, found $(grep -vc '^#' $t)"
 [ "$(grep -c ' ok$' $t)" -eq 5 ] || fail "expected 5 ok rows"
-grep -E '^bad .* refused:.*MaMax' $t > /dev/null || fail "the refused point's reason: $(grep '^bad' $t)"
+grep -E '^bad .* refused:Re_p_n_=_475' $t > /dev/null || fail "the refused point's reason: $(grep '^bad' $t)"
 awk '!/^#/ && $NF == "ok" && !($9 > 1 && $9 < 3 && $8 == 1) { bad = 1 } END { exit bad }' $t \
     || fail "an ok row without a plausible eta_r or packing 1: $(grep ' ok$' $t | head -2)"
 note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad' $t | awk '{ print $NF }' | cut -c1-60))"
