@@ -351,12 +351,11 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
             << " bulkShearRate (the results' shearRatio) measures how much"
             << " of the gap shears" << endl;
     }
-    // Re/n with the similarity's Re_sim where it maps the point
-    const scalar cellRe = (s < 1 ? ReSim : Rep)/cellsPerDiameter;
+    const scalar cellRe = ReSimulated()/cellsPerDiameter;
     if (cellRe > maxCellReynolds)
     {
         OStringStream os;
-        os  << "Re_p/n = " << cellRe << " (Re_p " << (s < 1 ? ReSim : Rep)
+        os  << "Re_p/n = " << cellRe << " (Re_p " << ReSimulated()
             << (s < 1 ? " simulated, " : " run directly, ")
             << cellsPerDiameter << " cells per D_p) is above "
             << maxCellReynolds << ": the flow about the particles is not"
@@ -529,7 +528,7 @@ void Foam::shearCellPoint::writeValues(Ostream& os) const
 
     os  << nl << "// Dimensionless groups and cost" << nl;
     os.writeEntry("Re_p", Rep);
-    os.writeEntry("Re_sim", s < 1 ? ReSim : Rep);
+    os.writeEntry("Re_sim", ReSimulated());
     os.writeEntry("kappa", kappa);
     os.writeEntry("Ma", Ma);
     os.writeEntry("cellsPerDiameter", cellsPerDiameter);

@@ -187,6 +187,10 @@ public:
 
         scalar endTime() const { return endStrain/gammaDot; }
 
+        //- The particle Reynolds number simulated: Re_sim where the
+        //  similarity maps the point, Re_p otherwise
+        scalar ReSimulated() const { return s < 1 ? ReSim : Rep; }
+
         //- Lattice steps between the samples of the particles' measures
         //  (clusters, bulk shear rate, coordination): 50, or fewer where
         //  the averaging window would hold fewer than 40 samples (the
