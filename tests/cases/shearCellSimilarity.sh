@@ -10,7 +10,8 @@
 # with soft plates is refused. A point whose flow about the particles the
 # lattice does not resolve (Re_p/n above 2.8, run directly) is refused
 # with the cells per diameter that would take it; a short inertial point
-# samples its particle measures often enough to average them.
+# samples its particle measures often enough to average them. Frictional
+# phi 0.59 above Re_p 8.5 is refused, and soft collisions there warned of.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -93,6 +94,26 @@ v=base/constant/shearCellValues
 read k s e a <<< "$(for x in sampleInterval stepsPerStrain endTime averageFrom; do foamDictionary $v -entry $x -value; done | tr '\n' ' ')"
 awk -v k=$k -v s=$s -v e=$e -v a=$a -v g=330 'BEGIN { w = (e - a)*g*s; printf "    %d steps between samples, %.0f steps in the window\n", k, w; exit !(k < 50 && w/k >= 40) }' \
     || fail "sampleInterval $k at $s steps per unit strain"
+
+# Frictional phi 0.59 at Re_p 14.9 is refused before anything runs
+# (measured: stopped at Re_p 9.9 and 14.9 at every stiffness), with the
+# rate that would run; at Re_p 7.4 it is accepted; at Re_p 4.5 with k_n a
+# quarter of the study's (sqrt(Re_p/kappa) 0.0162) it is warned of
+setEntry $d phi 0.59
+(cd base && shearCellSetup > log.inertialJammed 2>&1) && fail "phi 0.59 at Re_p 14.9 was accepted"
+checkGrep base/log.inertialJammed "near jamming the spheres' inertia runs away" "phi 0.59 at Re_p 14.9 refused"
+checkGrep base/log.inertialJammed "entry 'gammaDot'" "the refusal names the entry"
+g=$(sed -n 's/.*Use gammaDot <= \([0-9.e+-]*\),.*/\1/p' base/log.inertialJammed)
+awk -v g="$g" 'BEGIN { exit !(g > 180 && g < 195) }' || fail "the refusal's gammaDot '$g', not 188 (Re_p 8.5)"
+setEntry $d gammaDot 165
+(cd base && shearCellSetup > log.inertialJammed165 2>&1) || fail "phi 0.59 at Re_p 7.4 was refused: $(tail -5 base/log.inertialJammed165)"
+grep -q "sqrt(Re_p/kappa) = 0.013" base/log.inertialJammed165 || fail "no collision number 0.013 printed at Re_p 7.4: $(grep sqrt base/log.inertialJammed165)"
+grep -q "soft contacts for the rate" base/log.inertialJammed165 && fail "phi 0.59 at sqrt(Re_p/kappa) 0.013 warned of"
+setEntry $d gammaDot 100
+setEntry $d contact/kn 250
+(cd base && shearCellSetup > log.softCollisions 2>&1) || fail "phi 0.59 at Re_p 4.5, kn 250 was refused: $(tail -5 base/log.softCollisions)"
+checkGrep base/log.softCollisions "sqrt\(Re_p/kappa\) = 0.016" "the collision number at kn 250"
+checkGrep base/log.softCollisions "soft contacts for the rate" "phi 0.59 at sqrt(Re_p/kappa) 0.016 warned of"
 
 echo "PASS"
 #------------------------------------------------------------------------------

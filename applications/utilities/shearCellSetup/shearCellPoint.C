@@ -335,6 +335,24 @@ void Foam::shearCellPoint::refuseTau
 }
 
 
+void Foam::shearCellPoint::refuse
+(
+    const dictionary& dict,
+    const word& key,
+    const std::string& why
+) const
+{
+    if (!stabilityCheck)
+    {
+        WarningInFunction
+            << why.c_str() << nl
+            << "    Run as asked (stabilityCheck off)" << endl;
+        return;
+    }
+    inputChecks::fatal(dict, key, why);
+}
+
+
 void Foam::shearCellPoint::checkStability(const dictionary& dict) const
 {
     if (phi >= 0.5 && wallRollingFriction == 0)
@@ -369,20 +387,51 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
             << "    Use cellsPerDiameter "
             << label(std::ceil(cellsPerDiameter*cellRe/maxCellReynolds))
             << " or more, a lower gammaDot, or a higher mu";
-        if (!stabilityCheck)
-        {
-            WarningInFunction
-                << os.str().c_str() << nl
-                << "    Run as asked (stabilityCheck off)" << endl;
-        }
-        else
-        {
-            inputChecks::fatal(dict, "gammaDot", os.str());
-        }
+        refuse(dict, "gammaDot", os.str());
     }
     if (muP == 0)
     {
         return;
+    }
+    if (phi >= inertialJammedPhi && ReSimulated() > maxJammedReynolds)
+    {
+        OStringStream os;
+        os  << "phi " << phi << " with friction at Re_p " << ReSimulated()
+            << (s < 1 ? " (simulated)" : " (run directly)") << ", above "
+            << maxJammedReynolds << ": near jamming the spheres' inertia"
+            << " runs away." << nl
+            << "    Measured (D_p 8.931 mm in 2.06 Pa s, 6 D_p box, plates"
+            << " that grip, k_n 0.25-4 times the study's, 1-3 packings):"
+            << " phi 0.59-0.60 ran at Re_p 4.5 and 7.4 (19 of 24 points, 8"
+            << " of 8 at 7.4) and were stopped at 9.9 (7 of 8) and 14.9 (12"
+            << " of 12, with 10 cells per D_p too), by an overlap of 0.2 D"
+            << " or the fluid's density, at every stiffness"
+            << " (doc/stability.md, \"Inertia and soft contacts near"
+            << " jamming\")." << nl
+            << "    Use ";
+        if (s < 1)
+        {
+            os  << "similarity { Re " << maxJammedReynolds << "; } or lower";
+        }
+        else
+        {
+            os  << "gammaDot <= " << gammaDot*maxJammedReynolds/Rep;
+        }
+        os  << ", phi below " << inertialJammedPhi
+            << ", or 'stabilityCheck off;' to run it anyway";
+        refuse(dict, "gammaDot", os.str());
+    }
+    else if (phi >= inertialJammedPhi && collisionNumber() > softCollisions)
+    {
+        WarningInFunction
+            << "phi " << phi << " with soft contacts for the rate:"
+            << (s < 1 ? " sqrt(Re_sim/kappa) = " : " sqrt(Re_p/kappa) = ")
+            << collisionNumber() << " is above "
+            << softCollisions << ". Measured (D_p 8.931 mm in 2.06 Pa s,"
+            << " Re_p 4.5-7.4): phi 0.59-0.60 ran up to 0.0134, and 3 of 4"
+            << " points at 0.0162 were stopped by an overlap of 0.2 D"
+            << " (doc/stability.md). Stiffer contacts (contact/kn) keep the"
+            << " collisions' overlaps smaller" << endl;
     }
     if (stabilityCheck && phi > 0.565 && wallKnFactor < 4)
     {
@@ -557,6 +606,10 @@ void Foam::shearCellPoint::print(Ostream& os) const
         << "    Re_p = rho gammadot D_p^2/eta_f = " << Rep
         << " (= the Stokes number, neutrally buoyant)" << nl
         << "    kappa = k_n/(eta_f gammadot D_p) = " << kappa << nl
+        << (s < 1 ? "    sqrt(Re_sim/kappa) = " : "    sqrt(Re_p/kappa) = ")
+        << collisionNumber()
+        << " (the collisions' overlap over D: the largest is about 0.3, 1"
+        << " and 4 times it at phi 0.1, 0.3 and 0.5)" << nl
         << "    the viscous number I_v = eta_f gammadot/P is measured"
         << " (suspensionStress)" << nl;
     if (s < 1)

@@ -148,6 +148,25 @@ public:
         static constexpr scalar softKappa = 1.5e5;
         static constexpr scalar softTauMax = 0.55;
 
+        //- Frictional from inertialJammedPhi, Re_sim above
+        //  maxJammedReynolds is refused: measured at D_p 8.931 mm in 2.06
+        //  Pa s (6 D_p box, plates that grip, k_n 0.25-4 times the
+        //  study's, 1-3 packings), phi 0.59-0.60 ran at Re_p 4.5 and 7.4
+        //  (19 of 24 points, 8 of 8 at 7.4) and stopped at 9.9 (7 of 8)
+        //  and 14.9 (12 of 12, at every stiffness, 10 cells per D_p
+        //  included), by an overlap of 0.2 D or the fluid's density
+        static constexpr scalar inertialJammedPhi = 0.59;
+        static constexpr scalar maxJammedReynolds = 8.5;
+
+        //- Frictional from inertialJammedPhi, a collision number
+        //  sqrt(Re_sim/kappa) above softCollisions is warned of: the
+        //  largest overlap over D is 0.24-0.34, 0.9-1.2, 1.8-3.0 and
+        //  3.5-5.3 times it at phi 0.1, 0.3, 0.46 and 0.5 (Re_p 4.5-15,
+        //  kappa 5e3-3e5); at phi 0.59-0.60 and Re_p 4.5-7.4 the points
+        //  ran up to 0.0134 (but two, stopped by the fluid's density) and
+        //  3 of 4 stopped at 0.0162 (an overlap of 0.2 D)
+        static constexpr scalar softCollisions = 0.015;
+
 
 private:
 
@@ -158,6 +177,15 @@ private:
 
         //- Refuse a point denser than measured stable (stabilityCheck)
         void checkStability(const dictionary& dict) const;
+
+        //- Refuse the point for entry key of dict, naming why, or with
+        //  stabilityCheck off warn and run it as asked
+        void refuse
+        (
+            const dictionary& dict,
+            const word& key,
+            const std::string& why
+        ) const;
         void demSteps();
 
         //- Contact time of the stiffest contact (s): a pair of the
@@ -190,6 +218,11 @@ public:
         //- The particle Reynolds number simulated: Re_sim where the
         //  similarity maps the point, Re_p otherwise
         scalar ReSimulated() const { return s < 1 ? ReSim : Rep; }
+
+        //- sqrt(Re_sim/kappa), the collisions' overlap scale over D: a
+        //  collision at gammadot D overlaps by about this (the largest
+        //  overlap at phi 0.3 is about once it, 4 times at 0.5)
+        scalar collisionNumber() const { return std::sqrt(ReSimulated()/kappa); }
 
         //- Lattice steps between the samples of the particles' measures
         //  (clusters, bulk shear rate, coordination): 50, or fewer where

@@ -85,7 +85,12 @@ Usage
     phi 0.60, kappa 6.8e4, tau 0.595-0.69 was stopped by the density at
     the plates, 0.55 ran), a larger one given refused; the plates are 4
     times stiffer than the spheres by default (as soft as the spheres,
-    phi 0.58 fails at strain 0.28).
+    phi 0.58 fails at strain 0.28). Run directly at D_p 8.931 mm in 2.06
+    Pa s: frictional points from phi 0.59 above Re_p 8.5 are refused (at
+    9.9 and 14.9 they stopped at every contact stiffness, at 4.5 and 7.4
+    19 of 24 ran), and from 0.59 a collision number sqrt(Re_p/kappa)
+    above 0.015 is warned of (3 of 4 stopped at 0.0162, by an overlap of
+    0.2 D).
 
 \*---------------------------------------------------------------------------*/
 
