@@ -151,6 +151,19 @@ contactStep()
 contactStep 0.55 0.5 no
 contactStep 0.55 1.0 yes
 contactStep 0.54 1.0 no
+# Both, mu_p 1.0 between plates that grip: from phi 0.54 (there tau 0.8
+# was stopped at 33-330 1/s), not at 0.53
+addEntry $d contact/wallMu 10
+addEntry $d contact/wallRollingFriction 0.5
+setEntry $d phi 0.54
+setUp log.phi054mu1grip "phi 0.54 with mu_p 1.0 and plates that grip"
+checkRange "$(foamDictionary base/constant/shearCellValues -entry tau -value)" 0.561 0.562 "tau at phi 0.54 with mu_p 1.0 and grip (t_c/5.8)"
+checkGrep base/log.phi054mu1grip "t_c = 5.8 lattice steps, from phi 0.54 with friction mu_p > 0.5 and plates that grip" "phi 0.54, mu_p 1.0, grip: the set-up says why"
+setEntry $d phi 0.53
+setUp log.phi053mu1grip "phi 0.53 with mu_p 1.0 and plates that grip"
+checkGrep base/log.phi053mu1grip "dense: at most 0.8 from phi 0.5" "phi 0.53, mu_p 1.0, grip: no contact step"
+removeEntry $d contact/wallMu
+removeEntry $d contact/wallRollingFriction
 setEntry $d contact/mu 0.5
 setEntry $d phi 0.60
 setUp log.shearCellSetup "phi 0.60"

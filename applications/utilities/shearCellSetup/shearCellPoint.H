@@ -117,6 +117,12 @@ public:
         static constexpr scalar jammedPhiHighFriction = 0.55;
         static constexpr scalar jammedContactSteps = 5.8;
 
+        //- Both (friction above highFriction and plates that grip) jam
+        //  looser still: mu_p 1.0 at phi 0.54 between plates that grip
+        //  was stopped by the density at the contacts at tau 0.8 at 33,
+        //  100 and 330 1/s (phi 0.52 ran at all four rates)
+        static constexpr scalar jammedPhiHighFrictionGrip = 0.54;
+
         //- With plates that grip, from gripJammedPhi the lattice step is at
         //  most t_c/gripContactSteps: at phi 0.59 at 100 1/s (6 D_p box,
         //  seed 1) t_c in 5.8 steps was stopped at strain 0.6 by the
@@ -239,6 +245,10 @@ public:
         //- The solid fraction from which this point's friction jams
         scalar jammedPhiOf() const
         {
+            if (muP > highFriction && wallRollingFriction > 0)
+            {
+                return jammedPhiHighFrictionGrip;
+            }
             return muP > highFriction || wallRollingFriction > 0
               ? jammedPhiHighFriction : jammedPhi;
         }

@@ -76,7 +76,9 @@ Usage
     contact time t_c 1.2 lattice steps, phi 0.57-0.60 stray from the
     fluid's density by up to 0.20-0.33 at the spheres' contacts, at 100,
     330 and 1056 1/s; with 5.8 by 0.13-0.18); with plates that grip
-    from phi 0.55, and t_c/10 from 0.59 (with 5.8, phi 0.59 at 100 1/s was
+    from phi 0.55 (from 0.54 with mu_p above 0.5 too: mu_p 1.0 at 0.54
+    was stopped at tau 0.8 at 33-330 1/s), and t_c/10 from 0.59 (with
+    5.8, phi 0.59 at 100 1/s was
     stopped by the density at a contact and 0.60 at 1056 1/s by an
     overlap of 0.2 D; with 10 both ran to strain 3); denser than
     phi 0.60 (the densest measured) is refused unless stabilityCheck is
