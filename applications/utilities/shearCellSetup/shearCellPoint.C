@@ -203,7 +203,7 @@ void Foam::shearCellPoint::chooseLattice(const dictionary& dict)
               + Foam::name(gripJammed() ? gripJammedPhi : jammedPhiOf())
               + " with friction"
               + (muP > highFriction ? " mu_p > " + Foam::name(highFriction) : "")
-              + (wallRollingFriction > 0 ? " and plates that grip" : "");
+              + (platesGrip() ? " and plates that grip" : "");
         }
         if (phi >= densePhi && tau > denseTauMax)
         {
@@ -355,7 +355,7 @@ void Foam::shearCellPoint::refuse
 
 void Foam::shearCellPoint::checkStability(const dictionary& dict) const
 {
-    if (phi >= 0.5 && wallRollingFriction == 0)
+    if (phi >= 0.5 && !platesGrip())
     {
         WarningInFunction
             << "smooth plates at phi " << phi << ": measured at the base"
@@ -424,9 +424,8 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
     else if (phi >= inertialJammedPhi && collisionNumber() > softCollisions)
     {
         WarningInFunction
-            << "phi " << phi << " with soft contacts for the rate:"
-            << (s < 1 ? " sqrt(Re_sim/kappa) = " : " sqrt(Re_p/kappa) = ")
-            << collisionNumber() << " is above "
+            << "phi " << phi << " with soft contacts for the rate: "
+            << collisionName() << " = " << collisionNumber() << " is above "
             << softCollisions << ". Measured (D_p 8.931 mm in 2.06 Pa s,"
             << " Re_p 4.5-7.4): phi 0.59-0.60 ran up to 0.0134, and 3 of 4"
             << " points at 0.0162 were stopped by an overlap of 0.2 D"
@@ -606,8 +605,7 @@ void Foam::shearCellPoint::print(Ostream& os) const
         << "    Re_p = rho gammadot D_p^2/eta_f = " << Rep
         << " (= the Stokes number, neutrally buoyant)" << nl
         << "    kappa = k_n/(eta_f gammadot D_p) = " << kappa << nl
-        << (s < 1 ? "    sqrt(Re_sim/kappa) = " : "    sqrt(Re_p/kappa) = ")
-        << collisionNumber()
+        << "    " << collisionName() << " = " << collisionNumber()
         << " (the collisions' overlap over D: the largest is about 0.3, 1"
         << " and 4 times it at phi 0.1, 0.3 and 0.5)" << nl
         << "    the viscous number I_v = eta_f gammadot/P is measured"

@@ -69,7 +69,7 @@ public:
         scalar ReSim;               //!< 0: no similarity
         scalar similarityPhiMax;    //!< denser points are not mapped
         bool writeVTK;              //!< VTK output of the modules
-        bool stabilityCheck;        //!< refuse phi above maxMeasuredPhi
+        bool stabilityCheck;        //!< refuse beyond the measured limits
 
 
     // Public Data: derived
@@ -230,6 +230,15 @@ public:
         //  overlap at phi 0.3 is about once it, 4 times at 0.5)
         scalar collisionNumber() const { return std::sqrt(ReSimulated()/kappa); }
 
+        //- How the log names the collision number
+        const char* collisionName() const
+        {
+            return s < 1 ? "sqrt(Re_sim/kappa)" : "sqrt(Re_p/kappa)";
+        }
+
+        //- The plates' contacts have rolling resistance: they grip
+        bool platesGrip() const { return wallRollingFriction > 0; }
+
         //- Lattice steps between the samples of the particles' measures
         //  (clusters, bulk shear rate, coordination): 50, or fewer where
         //  the averaging window would hold fewer than 40 samples (the
@@ -245,11 +254,11 @@ public:
         //- The solid fraction from which this point's friction jams
         scalar jammedPhiOf() const
         {
-            if (muP > highFriction && wallRollingFriction > 0)
+            if (muP > highFriction && platesGrip())
             {
                 return jammedPhiHighFrictionGrip;
             }
-            return muP > highFriction || wallRollingFriction > 0
+            return muP > highFriction || platesGrip()
               ? jammedPhiHighFriction : jammedPhi;
         }
 
@@ -262,7 +271,7 @@ public:
         bool gripJammed() const
         {
             return
-                jammed() && wallRollingFriction > 0
+                jammed() && platesGrip()
              && phi >= gripJammedPhi - 1e-9;
         }
 

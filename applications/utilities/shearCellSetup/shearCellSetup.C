@@ -66,7 +66,8 @@ Usage
     similarity      { Re 0.3; phiMax 0.55; }  // optional: Stokes-limit
                                 // similarity, up to phiMax (default 0.55)
     writeVTK        yes;        // VTK output of the fluid and particles
-    stabilityCheck  yes;        // refuse frictional phi above 0.60
+    stabilityCheck  yes;        // refuse beyond the measured limits below
+                                // (off: warn and run as asked)
     \endverbatim
 
     Measured limits (the base group; doc/stability.md): from phi 0.56
