@@ -4,7 +4,7 @@
 # particles below the minimum cells per diameter, tau above the envelope
 # with particles, overlapping particles at start, fluid and particle boxes
 # or walls that differ, DEM sub-steps above t_c/10, a coupling listed
-# before the modules it couples.
+# before the modules it couples; a zero writeInterval in the controlDict.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -55,6 +55,13 @@ grep -q "couplingProperties" interval/log.lbmDemFoam || fail "interval: file not
 
 refuse order "The coupling needs the fluid module 'fluid'" \
     "foamDictionary system/controlDict -entry modules -set '{ coupling { libs (LBMDEM); } fluid { libs (LBM); } particles { libs (DEM); } }' > /dev/null"
+
+# A zero writeInterval (writeControl runTime), on which OpenFOAM's Time
+# divides: refused with the file, not a floating-point exception
+refuse writeIntervalZero "Entry 'writeInterval' = 0 is out of range" \
+    "foamDictionary system/controlDict -entry writeControl -set runTime > /dev/null; \
+     foamDictionary system/controlDict -entry writeInterval -set 0 > /dev/null"
+grep -q "system/controlDict" writeIntervalZero/log.lbmDemFoam || fail "writeIntervalZero: file not named"
 
 echo "PASS"
 #------------------------------------------------------------------------------

@@ -34,6 +34,8 @@ Usage
 #include "timeSelector.H"
 #include "functionObject.H"
 #include "solverModuleList.H"
+#include "inputChecks.H"
+#include "IFstream.H"
 
 using namespace Foam;
 
@@ -56,6 +58,25 @@ int main(int argc, char *argv[])
     functionObject::postProcess = argList::postProcess(argc, argv);
 
     #include "setRootCase.H"
+
+    // OpenFOAM's Time divides by writeInterval (writeControl runTime): a
+    // zero there is a floating-point exception, so refuse it first
+    {
+        const fileName controlDictPath
+        (
+            args.rootPath()/args.globalCaseName()/"system"/"controlDict"
+        );
+        IFstream is(controlDictPath);
+        if (is.good())
+        {
+            const dictionary controlDict(is);
+            if (controlDict.found("writeInterval"))
+            {
+                inputChecks::getPositive(controlDict, "writeInterval");
+            }
+        }
+    }
+
     #include "createTime.H"
 
     solverModuleList modules(runTime);
