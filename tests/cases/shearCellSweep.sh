@@ -38,7 +38,7 @@ do
     sleep 0.2
 done
 [ -f sweep/slow/phi0.1_gd1056/running ] || fail "the slow point was not running when the tiny ones were done: $(tail -5 log.first)"
-[ "$(head -1 sweep/jobs.txt)" = "shearCellRunPoint -threads 1 $PWD/sweep/slow/phi0.1_gd1056" ] \
+[ "$(head -1 sweep/jobs.txt)" = "shearCellRunPoint -threads 1 -keepTimes last $PWD/sweep/slow/phi0.1_gd1056" ] \
     || fail "the most expensive point is not the first job: $(head -1 sweep/jobs.txt)"
 points=$(cat sweep/runner.pgid)
 kill -KILL -- -"$runner" -"$points" 2>/dev/null
@@ -61,6 +61,21 @@ done
 [ -f sweep/slow/phi0.1_gd1056/result ] \
     || fail "the killed point did not finish on resume (its status: $(cat sweep/slow/phi0.1_gd1056/status 2>/dev/null)): $(tail -5 log.resume)"
 note "ok: resumed, done points kept, the killed point finished"
+
+# A finished point keeps its start time and its last time only (the tiny
+# points wrote four); the killed one, too, after its restart
+for p in sweep/tiny/phi0.1_gd528 sweep/slow/phi0.1_gd1056
+do
+    times=$(foamListTimes -withZero -case $p 2>/dev/null | tr '\n' ' ')
+    last=$(awk '$1 == "endTime" { print $2 + 0 }' $p/constant/shearCellValues)
+    [ "$(echo $times | wc -w)" -eq 2 ] && [ "${times%% *}" = 0 ] \
+        || fail "$p should keep 0 and its last time, keeps: $times"
+    [ -f "$p/$(echo $times | awk '{ print $2 }')/uniform/complete" ] \
+        || fail "$p: its last time $(echo $times | awk '{ print $2 }') is not complete"
+done
+msg=$(shearCellRunPoint -keepTimes some sweep/tiny/phi0.1_gd528 2>&1) && fail "-keepTimes some was accepted"
+echo "$msg" | grep -q "keepTimes takes last or all, not 'some'" || fail "the message for -keepTimes some: $msg"
+note "ok: the finished points keep 0 and their last time ($times)"
 
 # The table: the header's columns, one row per point, the refused point
 # with its reason
@@ -108,6 +123,11 @@ echo "$slow" | awk -v e="${expectEta% *}" -v f="$full" '
 [ "$(grep -c ' window_beyond_run$' $w)" -eq 4 ] \
     || fail "the 4 tiny points should end before the window: $(grep '^tiny' $w | awk '{ print $2, $19, $NF }' | tr '\n' ' ')"
 cmp -s results.beforeWindow $t || fail "the windowed collection changed results.dat"
+shearCellSweep -case base -group tiny -collect > log.collectTiny 2>&1 \
+    || fail "-group tiny -collect failed: $(tail -3 log.collectTiny)"
+[ "$(grep -vc '^#' sweep/results.tiny.dat)" -eq 4 ] && [ "$(grep -c '^tiny .* ok$' sweep/results.tiny.dat)" -eq 4 ] \
+    || fail "sweep/results.tiny.dat should hold the 4 tiny rows: $(cat sweep/results.tiny.dat 2>&1 | head -6)"
+cmp -s results.beforeWindow $t || fail "-group tiny -collect changed results.dat"
 msg=$(shearCellSweep -case base -collect -window 20 10 2>&1) && fail "a window from 20 to 10 was accepted"
 echo "$msg" | grep -q "two strains with 0 <= from < to (got '20' '10')" || fail "the message for a bad window: $msg"
 msg=$(shearCellSweep -case base -window 1 2 2>&1) && fail "-window without -collect was accepted"
@@ -178,6 +198,16 @@ grep -q '^seed *3;' sweep3/tiny/phi0.2_gd1056_seed3/system/shearCellDict \
     || fail "packing 3 does not have seed 3"
 grep -q 'partOf' sweep3/tiny/phi0.2_gd1056_seed3/system/shearCellDict \
     && fail "partOf went into the point's shearCellDict"
+list=$(shearCellSweep -case base -dict base/system/sweepDict3 -group more -list 2>&1) \
+    || fail "-group more was refused: $list"
+[ "$(echo $list)" = "tiny/phi0.2_gd528_seed2 tiny/phi0.2_gd528_seed3 tiny/phi0.2_gd1056_seed2 tiny/phi0.2_gd1056_seed3" ] \
+    || fail "-group more should list its 4 packings only: $(echo $list)"
+list=$(shearCellSweep -case base -dict base/system/sweepDict3 -group tiny -list 2>&1)
+[ "$(echo $list)" = "$expected" ] || fail "-group tiny should list its points and its packings': $(echo $list)"
+msg=$(shearCellSweep -case base -dict base/system/sweepDict3 -group tinny -list 2>&1) \
+    && fail "-group tinny (no such group) was accepted"
+echo "$msg" | grep -q -- "-group tinny: no such group in .*sweepDict3 (the groups: tiny more)" \
+    || fail "the message for -group of no group: $msg"
 sed -i 's/seed (2 3);/seed (1 2);/' base/system/sweepDict3
 msg=$(shearCellSweep -case base -dict base/system/sweepDict3 -list 2>&1) \
     && fail "two groups making the same point were accepted"
@@ -188,7 +218,7 @@ msg=$(shearCellSweep -case base -dict base/system/sweepDict3 -list 2>&1) \
     && fail "a group part of no group was accepted"
 echo "$msg" | grep -q "groups/more/partOf: no group 'tinny'" \
     || fail "the message for partOf of no group: $msg"
-note "ok: packings 2 and 3 of phi 0.2 join group tiny; a point made twice and a partOf of no group are refused"
+note "ok: packings 2 and 3 of phi 0.2 join group tiny, -group more lists them alone, -group tinny is refused; a point made twice and a partOf of no group are refused"
 
 echo "PASS"
 #------------------------------------------------------------------------------
