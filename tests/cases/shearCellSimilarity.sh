@@ -11,7 +11,8 @@
 # lattice does not resolve (Re_p/n above 2.8, run directly) is refused
 # with the cells per diameter that would take it; a short inertial point
 # samples its particle measures often enough to average them. Frictional
-# phi 0.59 above Re_p 8.5 is refused, and soft collisions there warned of.
+# phi 0.59 above Re_p 8.5 is refused, and soft collisions there warned of,
+# and soft contacts (kappa below 3.5e4).
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -114,6 +115,12 @@ setEntry $d contact/kn 250
 (cd base && shearCellSetup > log.softCollisions 2>&1) || fail "phi 0.59 at Re_p 4.5, kn 250 was refused: $(tail -5 base/log.softCollisions)"
 checkGrep base/log.softCollisions "sqrt\(Re_p/kappa\) = 0.016" "the collision number at kn 250"
 checkGrep base/log.softCollisions "soft contacts for the rate" "phi 0.59 at sqrt(Re_p/kappa) 0.016 warned of"
+# and below kappa 3.5e4 near jamming (the stress over the stiffness): at
+# kn 250 kappa is 1.7e4, warned of; at the study's kn and 165 1/s, 4.1e4,
+# not
+checkGrep base/log.softCollisions "with friction and soft contacts: kappa 1709[0-9.]* is below 35000" "phi 0.59 at kappa 1.7e4 warned of"
+grep -q "with friction and soft contacts: kappa" base/log.inertialJammed165 \
+    && fail "phi 0.59 at kappa $(sed -n 's/^ *kappa *\([0-9.e+]*\).*/\1/p' base/constant/shearCellValues) warned of as soft"
 
 echo "PASS"
 #------------------------------------------------------------------------------

@@ -432,6 +432,21 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
             << " (doc/stability.md). Stiffer contacts (contact/kn) keep the"
             << " collisions' overlaps smaller" << endl;
     }
+    if (phi >= inertialJammedPhi && kappa < softKappaMin)
+    {
+        WarningInFunction
+            << "phi " << phi << " with friction and soft contacts: kappa "
+            << kappa << " is below " << softKappaMin << ". Near jamming the"
+            << " largest overlap follows the stress over the stiffness,"
+            << " eta_r/kappa, not the rate. Measured at phi 0.59-0.60 (D_p"
+            << " 0.893 mm in 2.06 Pa s): in an 8 D_p box kappa 6.5e3 was"
+            << " stopped by an overlap of 0.2 D (2 of 2, tau 0.72), 2.1e4"
+            << " ran (2 of 2), and from 6.8e4 all 6 ran; in a 6 D_p box"
+            << " kappa 6.5e3 ran at tau 0.8 and was stopped at 0.55, and"
+            << " 2.1e4 was stopped at both (doc/stability.md). Stiffer"
+            << " contacts (contact/kn) or a lower gammaDot raise kappa"
+            << endl;
+    }
     if (stabilityCheck && phi > 0.565 && wallKnFactor < 4)
     {
         OStringStream os;

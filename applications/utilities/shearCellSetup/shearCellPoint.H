@@ -150,6 +150,10 @@ public:
         //  0.2, and so did five points of kappa 6.5e4-6.8e4 at 0.55;
         //  kappa 2.1e5 ran at tau up to 0.609; kappa 6.5e3 ran at tau 0.8
         //  and was stopped at 0.55 (an overlap of 0.2 D)
+        //  (Below softKappaMin from inertialJammedPhi a warning: at
+        //  phi 0.59-0.60 kappa 6.5e3 and 2.1e4 ran in some boxes and
+        //  tau and were stopped in others; from 6.8e4 all ran in an 8
+        //  D_p box)
         static constexpr scalar softKappaMin = 3.5e4;
         static constexpr scalar softKappa = 1.5e5;
         static constexpr scalar softTauMax = 0.55;

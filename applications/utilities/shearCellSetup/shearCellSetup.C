@@ -93,7 +93,9 @@ Usage
     9.9 and 14.9 they stopped at every contact stiffness, at 4.5 and 7.4
     19 of 24 ran), and from 0.59 a collision number sqrt(Re_p/kappa)
     above 0.015 is warned of (3 of 4 stopped at 0.0162, by an overlap of
-    0.2 D).
+    0.2 D), and so is a stiffness number kappa below 3.5e4 (at kappa 6.5e3
+    phi 0.59-0.60 was stopped by an overlap of 0.2 D in an 8 D_p box, 2 of
+    2; from 6.8e4 all 6 ran).
 
 \*---------------------------------------------------------------------------*/
 
