@@ -88,6 +88,8 @@ awk -v n=$ncol '!/^#/ && NF != n { bad = 1 } END { exit bad }' $t || fail "rows 
 [ "$(grep -vc '^#' $t)" -eq 6 ] || fail "expected 6 rows, found $(grep -vc '^#' $t)"
 [ "$(grep -c ' ok$' $t)" -eq 5 ] || fail "expected 5 ok rows"
 grep -E '^bad .* refused:Re_p_n_=_475' $t > /dev/null || fail "the refused point's reason: $(grep '^bad' $t)"
+grep '^bad ' $t | awk '{ exit !($3 == 0.1 && $4 == 1e+07 && $5 > 0 && $8 == 1) }' \
+    || fail "the refused point's row should keep its phi 0.1, gammaDot 1e7, Dmax and seed 1: $(grep '^bad' $t)"
 awk '!/^#/ && $NF == "ok" && !($9 > 1 && $9 < 3 && $8 == 1) { bad = 1 } END { exit bad }' $t \
     || fail "an ok row without a plausible eta_r or packing 1: $(grep ' ok$' $t | head -2)"
 note "ok: 6 rows of $ncol columns, 5 ok, the refused one says why ($(grep '^bad' $t | awk '{ print $NF }' | cut -c1-60))"
