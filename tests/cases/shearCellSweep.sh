@@ -67,7 +67,6 @@ note "ok: resumed, done points kept, the killed point finished"
 for p in sweep/tiny/phi0.1_gd528 sweep/slow/phi0.1_gd1056
 do
     times=$(foamListTimes -withZero -case $p 2>/dev/null | tr '\n' ' ')
-    last=$(awk '$1 == "endTime" { print $2 + 0 }' $p/constant/shearCellValues)
     [ "$(echo $times | wc -w)" -eq 2 ] && [ "${times%% *}" = 0 ] \
         || fail "$p should keep 0 and its last time, keeps: $times"
     [ -f "$p/$(echo $times | awk '{ print $2 }')/uniform/complete" ] \
