@@ -53,31 +53,6 @@ do
     checkGrep $c/log.lbmDemFoam "every process holds and steps all particles" "$c: the log says the particles are not decomposed"
 done
 
-# maxDiff <a> <b> <first column> <last column> [stride]: largest difference
-# over lines and columns, and the largest |value| of a
-maxDiff()
-{
-    paste <(grep -v '^#' "$1") <(grep -v '^#' "$2") \
-        | awk -v c0="$3" -v c1="$4" -v st="${5:-1}" '
-            { n = NF/2; for (k = c0; k <= c1; k += st) { a = $k; d = a - $(k + n)
-                if (d < 0) d = -d; if (a < 0) a = -a; if (d > m) m = d; if (a > s) s = a } }
-            END { printf "%.3e %.3e\n", m, s }'
-}
-
-# relDiff <a> <b> <columns...>: largest difference in each column relative
-# to the column's largest |value|, the largest over the columns given
-relDiff()
-{
-    local a=$1 b=$2 worst=0
-    shift 2
-    for k in "$@"
-    do
-        read d s < <(maxDiff "$a" "$b" $k $k)
-        worst=$(awk -v d="$d" -v s="$s" -v w="$worst" 'BEGIN { r = (s > 0 ? d/s : 0); printf "%.3e", (r > w ? r : w) }')
-    done
-    echo "$worst"
-}
-
 for c in p112 p221
 do
     # Particles: positions and velocities of every particle at the end
@@ -85,18 +60,7 @@ do
     b=$c/postProcessing/track/0/track.dat
     [ -f "$b" ] || fail "$c wrote no track.dat in the case's postProcessing"
     D=$(sed -n 's/.*D in \[\([0-9.e+-]*\),.*/\1/p' ser/log.lbmDemFoam | head -1)
-    cols=$((1 + 9*nP))
-    dx=0; dv=0
-    for k in 2 3 4
-    do
-        read d s < <(maxDiff <(tail -1 $a) <(tail -1 $b) $k $cols 9)
-        dx=$(awk -v d="$d" -v D="$D" -v w="$dx" 'BEGIN { r = d/D; printf "%.3e", (r > w ? r : w) }')
-    done
-    for k in 5 6 7
-    do
-        read d s < <(maxDiff <(tail -1 $a) <(tail -1 $b) $k $cols 9)
-        dv=$(awk -v d="$d" -v s="$s" -v w="$dv" 'BEGIN { r = d/s; printf "%.3e", (r > w ? r : w) }')
-    done
+    read dx dv < <(trackDiff $a $b $nP $D)
 
     # Fluid velocity at the end, the whole lattice
     "$vti" "ser/VTK/fluid_$final.vti" U | sed 1,3d > s.txt || fail "cannot read the serial fluid VTK"

@@ -24,7 +24,13 @@ Description
     non-periodic z; doc/parallel.md). Every other file of the time
     (particles and their contacts, the coupling, uniform/) is the same on
     every process of a parallel run: it is copied, and on -reconstruct
-    checked to be equal on every processor. The time's uniform/complete
+    checked to be equal on every processor. Particles split between the
+    processes (a particle module's decomposition split, with the file
+    split beside its state) are joined on -reconstruct: all particles in
+    id order, and the contact histories by the pairs' ids, from which the
+    serial run builds its list anew (it continues the split run to
+    round-off, not bitwise). A whole state decomposed is split by the
+    split run when it reads it. The time's uniform/complete
     is written last, so an interrupted conversion leaves a time that
     restarts skip.
 
@@ -56,6 +62,9 @@ Usage
 #include "binaryState.H"
 #include "kernelTypes.H"
 #include "lbmStateHeader.H"
+#include "demSolver.H"
+#include "PtrList.H"
+#include "UPtrList.H"
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -435,10 +444,67 @@ int main(int argc, char *argv[])
         << files.size() << " files) " << (reconstruct ? "from " : "into ")
         << nProcs << " processors" << nl;
 
+    // Particles split between the processes (decomposition split): each
+    // processor holds its own, joined here into one whole state
+    DynamicList<fileName> joined;
+    if (reconstruct)
+    {
+        for (const fileName& f : files)
+        {
+            if (f.name() != "split")
+            {
+                continue;
+            }
+            const fileName m(f.path());
+            PtrList<IFstream> states(nProcs), splits(nProcs), contacts(nProcs);
+            auto open = [&](PtrList<IFstream>& l, const word& file)
+            {
+                forAll(l, r)
+                {
+                    const fileName path(procDir(r)/timeName/m/file);
+                    l.set(r, new IFstream(path, IOstream::BINARY));
+                    IOobject io(file, timeName, m, runTime);
+                    if (!l[r].good() || !io.readHeader(l[r]))
+                    {
+                        FatalErrorInFunction
+                            << "Cannot read " << path << exit(FatalError);
+                    }
+                }
+            };
+            open(states, "state");
+            open(splits, "split");
+            open(contacts, "contacts");
+            UPtrList<Istream> st(nProcs), sp(nProcs), ct(nProcs);
+            forAll(st, r)
+            {
+                st.set(r, &states[r]);
+                sp.set(r, &splits[r]);
+                ct.set(r, &contacts[r]);
+            }
+            mkDir(root/timeName/m);
+            OFstream os(root/timeName/m/"state", IOstream::BINARY);
+            IOobject(word("state"), timeName, m, runTime)
+                .writeHeader(os, word("demParticleState"));
+            OFstream cs(root/timeName/m/"contacts", IOstream::BINARY);
+            IOobject(word("contacts"), timeName, m, runTime)
+                .writeHeader(cs, word("demContacts"));
+            dem::demSolver::joinStates(st, sp, ct, os, cs);
+            if (!os.good() || !cs.good())
+            {
+                FatalErrorInFunction
+                    << "Cannot write " << root/timeName/m << exit(FatalError);
+            }
+            Info<< "    " << m << ": the processors' particles joined" << nl;
+            joined.append(m/"state");
+            joined.append(m/"split");
+            joined.append(m/"contacts");
+        }
+    }
+
     label nFluid = 0;
     for (const fileName& f : files)
     {
-        if (f == "uniform/complete")
+        if (f == "uniform/complete" || joined.found(f))
         {
             continue;
         }

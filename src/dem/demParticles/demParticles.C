@@ -9,6 +9,8 @@
 #include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
 #include "IOmanip.H"
+#include "PstreamReduceOps.H"
+#include "boxDecomposition.H"
 #include <chrono>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -73,6 +75,9 @@ Foam::demParticles::demParticles
     maxOverlapRun_(0),
     nOverlapSteps_(0),
     firstOverlapTime_(-1),
+    split_(false),
+    all_(),
+    allIndex_(-1),
     writeVTK_(dict_.getOrDefault<bool>("writeVTK", true)),
     vtk_(),
     kernelSeconds_(0),
@@ -83,8 +88,61 @@ Foam::demParticles::demParticles
     Info<< "Particles (DEM) from " << dict_.objectPath() << nl;
     if (Pstream::parRun())
     {
-        Info<< "    parallel run: every process holds and steps all "
-            << "particles (the particles are not decomposed)" << nl;
+        // A coupling to the fluid needs every particle on every process
+        bool coupled = false;
+        const dictionary* modules =
+            runTime.controlDict().findDict("modules");
+        if (modules)
+        {
+            for (const entry& e : *modules)
+            {
+                coupled = coupled ||
+                (
+                    e.isDict()
+                 && e.dict().getOrDefault<word>("type", e.keyword())
+                 == "coupling"
+                );
+            }
+        }
+        const word how
+        (
+            dict_.getOrDefault<word>
+            (
+                "decomposition", coupled ? "replicated" : "split"
+            )
+        );
+        if (how != "split" && how != "replicated")
+        {
+            inputChecks::fatal
+            (
+                dict_, "decomposition",
+                "Unknown decomposition '" + how + "'. Allowed: split (each"
+                " process steps the particles of its block) or replicated"
+                " (every process steps all particles)"
+            );
+        }
+        if (how == "split" && coupled)
+        {
+            inputChecks::fatal
+            (
+                dict_, "decomposition",
+                "decomposition split with a coupling to the fluid: the"
+                " coupling needs every particle on every process. Use"
+                " decomposition replicated (the default of a coupled case)"
+            );
+        }
+        split_ = (how == "split");
+        if (split_)
+        {
+            solver_.decompose(boxDecomposition::read(runTime));
+            Info<< "    parallel run: the particles are split between the"
+                << " processes with the box (decomposition split)" << nl;
+        }
+        else
+        {
+            Info<< "    parallel run: every process holds and steps all "
+                << "particles (decomposition replicated)" << nl;
+        }
     }
 
     restarted_ = readState();
@@ -116,9 +174,19 @@ Foam::demParticles::demParticles
     }
 
     speedLimitGiven_ = watchMaxSpeed_ > 0;
+    scalar speed = solver_.maxSpeed();
+    scalar overlap = solver_.maxOverlap();
+    wallForceMean_ = solver_.wallForce();
+    if (split_)
+    {
+        reduce(speed, maxOp<scalar>());
+        reduce(overlap, maxOp<scalar>());
+        Pstream::listCombineGather(wallForceMean_, plusEqOp<vector>());
+        Pstream::listCombineScatter(wallForceMean_);
+    }
     if (!speedLimitGiven_)
     {
-        watchMaxSpeed_ = 100*max(solver_.domain().maxWallSpeed(), solver_.maxSpeed());
+        watchMaxSpeed_ = 100*max(solver_.domain().maxWallSpeed(), speed);
     }
 
     solver_.print(Info);
@@ -129,21 +197,20 @@ Foam::demParticles::demParticles
     }
     Info<< ", or on a non-finite position" << nl;
     dtSub_ = solver_.deltaT();
-    maxOverlapRun_ = solver_.maxOverlap();
-    wallForceMean_ = solver_.wallForce();
+    maxOverlapRun_ = overlap;
 
     Info<< "    overlaps beyond " << overlapWarning_
         << " D are reported (overlapWarning)" << nl;
 
-    if (solver_.maxOverlap() > overlapWarning_)
+    if (overlap > overlapWarning_)
     {
         WarningInFunction
             << "The initial particles overlap by up to "
-            << solver_.maxOverlap() << " D (overlapWarning "
+            << overlap << " D (overlapWarning "
             << overlapWarning_ << ")" << endl;
     }
 
-    // Every process has all particles: the master writes them, into the
+    // The master writes all particles (gathered when split), into the
     // case's VTK/
     if (writeVTK_ && Pstream::master())
     {
@@ -216,11 +283,21 @@ void Foam::demParticles::evolve()
     {
         wallForceMean_[wi] /= nSub_;
     }
+    scalar speed = solver_.maxSpeed();
+    if (split_)
+    {
+        // Each process's share of the wall forces; the watchdog's values
+        // of all particles
+        Pstream::listCombineGather(wallForceMean_, plusEqOp<vector>());
+        Pstream::listCombineScatter(wallForceMean_);
+        reduce(stepMaxOverlap, maxOp<scalar>());
+        reduce(speed, maxOp<scalar>());
+    }
 
     if
     (
         stepMaxOverlap > watchMaxOverlap_
-     || (watchMaxSpeed_ > 0 && !(solver_.maxSpeed() <= watchMaxSpeed_))
+     || (watchMaxSpeed_ > 0 && !(speed <= watchMaxSpeed_))
     )
     {
         stopAtLastGoodState("Watchdog: " + checkState(stepMaxOverlap));
@@ -273,7 +350,11 @@ void Foam::demParticles::raiseSpeedLimit
 
 Foam::string Foam::demParticles::checkState(const scalar overlap) const
 {
-    const scalar v = solver_.maxSpeed();
+    scalar v = solver_.maxSpeed();
+    if (split_)
+    {
+        reduce(v, maxOp<scalar>());
+    }
     OStringStream os;
     if (solver_.nonFinite() || !std::isfinite(v))
     {
@@ -304,22 +385,51 @@ Foam::string Foam::demParticles::checkState(const scalar overlap) const
 
 Foam::string Foam::demParticles::checkState() const
 {
-    return checkState(solver_.maxOverlap());
+    scalar overlap = solver_.maxOverlap();
+    if (split_)
+    {
+        reduce(overlap, maxOp<scalar>());
+    }
+    return checkState(overlap);
+}
+
+
+const Foam::dem::particleCloud& Foam::demParticles::allParticles() const
+{
+    if (!split_)
+    {
+        return solver_.cloud();
+    }
+    if (allIndex_ != runTime_.timeIndex())
+    {
+        solver_.gather(all_);
+        allIndex_ = runTime_.timeIndex();
+    }
+    return all_;
 }
 
 
 void Foam::demParticles::report(Ostream& os) const
 {
-    const label n = solver_.cloud().size();
+    const label n = solver_.nParticles();
     const scalar rate =
         kernelSeconds_ > 0 ? scalar(reportSteps_)*n/kernelSeconds_ : 0;
+    label nPair = solver_.nPairContacts(), nWall = solver_.nWallContacts();
+    scalar overlap = maxOverlapInterval_;
+    if (split_)
+    {
+        reduce(nPair, sumOp<label>());
+        reduce(nWall, sumOp<label>());
+        reduce(overlap, maxOp<scalar>());
+    }
+    const scalar energy = solver_.kineticEnergy();
 
     os  << "particle-steps/s " << setprecision(4) << rate
-        << ", contacts " << solver_.nPairContacts() << " + "
-        << solver_.nWallContacts() << " wall, Z "
-        << (n ? 2.0*solver_.nPairContacts()/n : 0)
-        << ", max overlap/D " << maxOverlapInterval_
-        << ", kinetic energy " << solver_.cloud().kineticEnergy() << " J"
+        << ", contacts " << nPair << " + "
+        << nWall << " wall, Z "
+        << (n ? 2.0*nPair/n : 0)
+        << ", max overlap/D " << overlap
+        << ", kinetic energy " << energy << " J"
         << ", list builds " << solver_.neighbours().nBuilds()
         << setprecision(6);
 
@@ -355,6 +465,28 @@ bool Foam::demParticles::readState()
         [&](Istream& is) { solver_.readParticles(is); },
         "Cannot read ", "Cannot read "
     );
+    if (isFile(statePath("split")))
+    {
+        if (!split_)
+        {
+            FatalErrorInFunction
+                << "The particle state " << statePath("state") << " is one"
+                << " process's part of a run that split the particles"
+                << " (decomposition split); this run "
+                << (Pstream::parRun() ? "replicates them" : "is serial")
+                << "." << nl << "    Continue it with mpirun -np N"
+                << " lbmDemFoam -parallel and decomposition split, or join"
+                << " the parts first: decomposeState -reconstruct"
+                << exit(FatalError);
+        }
+        readStateFile
+        (
+            "split",
+            [&](Istream& is) { solver_.readSplit(is); },
+            "Cannot read the particles' split ",
+            "Cannot read the particles' split "
+        );
+    }
     readStateFile
     (
         "contacts",
@@ -363,6 +495,11 @@ bool Foam::demParticles::readState()
         "Cannot read the contact history "
     );
     wallForceMean_ = solver_.wallForce();
+    if (split_)
+    {
+        Pstream::listCombineGather(wallForceMean_, plusEqOp<vector>());
+        Pstream::listCombineScatter(wallForceMean_);
+    }
 
     return true;
 }
@@ -375,15 +512,24 @@ bool Foam::demParticles::writeState() const
         "state", "demParticleState",
         [&](Ostream& os) { solver_.writeParticles(os); }
     );
+    if (split_)
+    {
+        writeStateFile
+        (
+            "split", "demParticleSplit",
+            [&](Ostream& os) { solver_.writeSplit(os); }
+        );
+    }
     writeStateFile
     (
         "contacts", "demContacts",
         [&](Ostream& os) { solver_.writeContacts(os); }
     );
 
+    // (all processes gather, the master writes)
+    const dem::particleCloud& c = allParticles();
     if (vtk_)
     {
-        const dem::particleCloud& c = solver_.cloud();
         const label n = c.size();
         const scalarField D(2*c.radius);
         scalarField id(n);
@@ -420,7 +566,7 @@ void Foam::demParticles::end()
     Info<< "Particles: " << totalSteps_ << " DEM steps";
     if (totalSeconds_ > 0)
     {
-        Info<< ", " << scalar(totalSteps_)*solver_.cloud().size()/totalSeconds_
+        Info<< ", " << scalar(totalSteps_)*solver_.nParticles()/totalSeconds_
             << " particle-steps/s (module time " << totalSeconds_ << " s)";
     }
     Info<< ", largest overlap " << maxOverlapRun_ << " D" << nl;

@@ -98,7 +98,22 @@ Usage
         overlapWarning | overlap/D reported                 | no  | 0.05
         watchdog       | maxOverlap, maxSpeed, snapshotInterval | no |
         writeVTK       | VTK poly data at write times       | no  | yes
+    decomposition  | parallel runs: split or replicated | no  | split, replicated when coupled
     \endtable
+
+    In a parallel run (mpirun -np N lbmDemFoam -parallel) the particles
+    are split between the processes with the box's blocks of
+    system/decomposeParDict (decomposition split: dem::particleExchange;
+    each process steps its own particles, with ghost copies of its
+    neighbours'), or every process holds and steps all of them
+    (decomposition replicated). A case with a coupling to the fluid is
+    replicated: the coupling's imprint and force sums need every particle
+    on every process (split is refused there). A split run writes each
+    process's own particles into processor<N>/<time>/particles/, with the
+    file split (where its ghosts go), and restarts from them bitwise; it
+    also continues a whole state (a serial run's, decomposed by
+    decomposeState). The function objects and the VTK output see all
+    particles, gathered.
 
 SourceFiles
     demParticles.C
@@ -154,6 +169,15 @@ class demParticles
         label nOverlapSteps_;
         scalar firstOverlapTime_;
 
+        //- A parallel run's particles split between the processes with
+        //  the box (decomposition split), not held whole by every one
+        bool split_;
+
+        //- All particles gathered (split: for the function objects and
+        //  the VTK output), and the time index they are of
+        mutable dem::particleCloud all_;
+        mutable label allIndex_;
+
         // Output
         bool writeVTK_;
         mutable autoPtr<dem::particleVtkWriter> vtk_;
@@ -199,8 +223,16 @@ public:
             const boxDomain& domain() const { return solver_.domain(); }
 
             //- The particles (SoA arrays; the order changes at sorts,
-            //  ids do not)
+            //  ids do not). Split: this process's own particles (the
+            //  first solver().nOwned()) and ghost copies of others'
             const dem::particleCloud& cloud() const { return solver_.cloud(); }
+
+            //- Every particle, in id order: cloud() unless split, then
+            //  gathered from all processes (collective; once per step)
+            const dem::particleCloud& allParticles() const;
+
+            //- Whether the particles are split between the processes
+            bool split() const { return split_; }
 
             //- External force and torque per particle (N, N m), applied
             //  at every step and held over sub-steps until changed

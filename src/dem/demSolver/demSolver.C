@@ -8,6 +8,10 @@
 #include "inputChecks.H"
 #include "OStringStream.H"
 #include "mathematicalConstants.H"
+#include "PstreamReduceOps.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 #include <cmath>
 #include <omp.h>
 
@@ -30,6 +34,76 @@ void forParticleBlocks(Cloud& c, Action act)
     act("torque", c.torque);
     act("externalForce", c.fExt);
     act("externalTorque", c.torqueExt);
+}
+
+
+// The particle state's entries before the per-particle arrays
+struct stateHeader
+{
+    Foam::label n = 0;
+    Foam::label nSteps = 0;
+    Foam::List<Foam::vector> wallDisplacement;
+    Foam::List<Foam::vector> wallForce;
+    Foam::label nPairContacts = 0;
+    Foam::label nWallContacts = 0;
+    Foam::scalar maxOverlap = 0;
+
+    void write(Foam::Ostream& os) const
+    {
+        os.writeEntry("nParticles", n);
+        os.writeEntry("nSteps", nSteps);
+        os.writeEntry("wallDisplacement", wallDisplacement);
+        os.writeEntry("wallForce", wallForce);
+        os.writeEntry("nPairContacts", nPairContacts);
+        os.writeEntry("nWallContacts", nWallContacts);
+        os.writeEntry("maxOverlap", maxOverlap);
+    }
+
+    void read(Foam::Istream& is)
+    {
+        using namespace Foam::binaryState;
+        n = readEntry<Foam::label>(is, "nParticles");
+        nSteps = readEntry<Foam::label>(is, "nSteps");
+        wallDisplacement =
+            readEntry<Foam::List<Foam::vector>>(is, "wallDisplacement");
+        wallForce = readEntry<Foam::List<Foam::vector>>(is, "wallForce");
+        nPairContacts = readEntry<Foam::label>(is, "nPairContacts");
+        nWallContacts = readEntry<Foam::label>(is, "nWallContacts");
+        maxOverlap = readEntry<Foam::scalar>(is, "maxOverlap");
+    }
+};
+
+
+// The first n particles' arrays of the state, and back
+void writeParticleArrays
+(
+    Foam::Ostream& os,
+    const Foam::dem::particleCloud& c,
+    const Foam::label n
+)
+{
+    forParticleBlocks
+    (
+        c,
+        [&](const char* key, const auto& list)
+        {
+            Foam::binaryState::writeBlock(os, key, list.cdata(), n);
+        }
+    );
+}
+
+
+void readParticleArrays(Foam::Istream& is, Foam::dem::particleCloud& c)
+{
+    const Foam::label n = c.size();
+    forParticleBlocks
+    (
+        c,
+        [&](const char* key, auto& list)
+        {
+            Foam::binaryState::readBlock(is, key, list.data(), n);
+        }
+    );
 }
 
 
@@ -91,28 +165,42 @@ struct halfKick
 
 void Foam::dem::demSolver::setTimeStep()
 {
-    const label n = cloud_.size();
+    // The lightest and the heaviest particle (over all processes when
+    // decomposed; the mass grows with the radius)
+    const label n = nOwned();
     label iLight = 0, iHeavy = 0;
-    forAll(cloud_.mass, i)
+    for (label i = 0; i < n; ++i)
     {
         if (cloud_.mass[i] < cloud_.mass[iLight]) iLight = i;
         if (cloud_.mass[i] > cloud_.mass[iHeavy]) iHeavy = i;
     }
+    scalar m[2] = {GREAT, -GREAT}, r[2] = {GREAT, -GREAT};
+    if (n > 0)
+    {
+        m[0] = cloud_.mass[iLight];
+        r[0] = cloud_.radius[iLight];
+        m[1] = cloud_.mass[iHeavy];
+        r[1] = cloud_.radius[iHeavy];
+    }
+    label nAll = n;
+    if (exchange_)
+    {
+        reduce(m[0], minOp<scalar>());
+        reduce(r[0], minOp<scalar>());
+        reduce(m[1], maxOp<scalar>());
+        reduce(r[1], maxOp<scalar>());
+        reduce(nAll, sumOp<label>());
+    }
 
     tc_ = GREAT;
     stiffest_ = word::null;
-    if (n > 0)
+    if (nAll > 0)
     {
-        const label cand[2] = {iLight, iHeavy};
-        for (const label a : cand)
+        for (const label a : {0, 1})
         {
-            for (const label b : cand)
+            for (const label b : {0, 1})
             {
-                const scalar t = model_->contactTime
-                (
-                    cloud_.mass[a], cloud_.radius[a],
-                    cloud_.mass[b], cloud_.radius[b]
-                );
+                const scalar t = model_->contactTime(m[a], r[a], m[b], r[b]);
                 if (t < tc_)
                 {
                     tc_ = t;
@@ -121,10 +209,7 @@ void Foam::dem::demSolver::setTimeStep()
             }
             forAll(domain_->walls(), wi)
             {
-                const scalar t = model_->wallContactTime
-                (
-                    wi, cloud_.mass[a], cloud_.radius[a]
-                );
+                const scalar t = model_->wallContactTime(wi, m[a], r[a]);
                 if (t < tc_)
                 {
                     tc_ = t;
@@ -165,7 +250,12 @@ void Foam::dem::demSolver::makeList()
     {
         Dmax = max(Dmax, 2*r);
     }
+    if (exchange_)
+    {
+        reduce(Dmax, maxOp<scalar>());
+    }
     list_.reset(new neighbourList(skinD_*Dmax, sortInterval_));
+    ghostCut_ = max(ghostCut_, (1 + skinD_)*Dmax);
     list_->setSizes(cloud_.size(), domain_->walls().size());
 }
 
@@ -191,6 +281,8 @@ void Foam::dem::demSolver::setArrays
 )
 {
     s.n = cloud_.size();
+    s.nOwned = nOwned();
+    s.id = cloud_.id.cdata();
     s.x = cloud_.x.cdata();
     s.v = cloud_.v.cdata();
     s.omega = cloud_.omega.cdata();
@@ -364,6 +456,9 @@ Foam::dem::demSolver::demSolver
     maxOverlap_(0),
     nonFinite_(false),
     extra_(nullptr),
+    splitRead_(false),
+    exchange_(),
+    ghostCut_(0),
     snapshot_()
 {
     forAll(domain_->walls(), wi)
@@ -409,6 +504,49 @@ void Foam::dem::demSolver::checkWalls(const dictionary& fileDict) const
 }
 
 
+void Foam::dem::demSolver::decompose(const boxDecomposition& decomposition)
+{
+    if (decomposition.decomposed())
+    {
+        exchange_.reset(new particleExchange(*domain_, decomposition));
+    }
+}
+
+
+void Foam::dem::demSolver::rebuildDecomposed(const bool initial)
+{
+    List<vectorField>& wallHist = list_->wallHistories();
+    pairHistories byId;
+    if (initial)
+    {
+        // (a whole state read: its contacts' histories by id)
+        list_->historiesById(cloud_, cloud_.size(), byId);
+        exchange_->keepOwned(cloud_, wallHist);
+    }
+    else
+    {
+        list_->historiesById(cloud_, exchange_->nOwned(), byId);
+        exchange_->migrate(cloud_, wallHist, byId);
+    }
+    if (list_->sortDue())
+    {
+        list_->sortByCell(cloud_, *domain_);
+    }
+    exchange_->makeGhosts(cloud_, wallHist, ghostCut_);
+
+    const int nT = nThreadsFor(cloud_.size());
+    if (nT > 1)
+    {
+        #pragma omp parallel num_threads(nT)
+        list_->build(cloud_, *domain_, byId);
+    }
+    else
+    {
+        list_->build(cloud_, *domain_, byId);
+    }
+}
+
+
 void Foam::dem::demSolver::initialise()
 {
     // Wrap periodic positions into the box
@@ -420,7 +558,14 @@ void Foam::dem::demSolver::initialise()
     cloud_.setMasses(rho_);
     checkExternal();
     makeList();
-    list_->build(cloud_, *domain_);
+    if (exchange_)
+    {
+        rebuildDecomposed(true);
+    }
+    else
+    {
+        list_->build(cloud_, *domain_);
+    }
     setTimeStep();
 
     // Forces of the initial state, no history increment
@@ -431,6 +576,12 @@ void Foam::dem::demSolver::initialise()
 
 void Foam::dem::demSolver::step(const scalar dt)
 {
+    if (exchange_)
+    {
+        stepDecomposed(dt);
+        return;
+    }
+
     const label nWalls = wallAxis_.size();
 
     // The kernel's view of the arrays (refreshed after a rebuild, which
@@ -548,6 +699,119 @@ void Foam::dem::demSolver::step(const scalar dt)
 }
 
 
+void Foam::dem::demSolver::stepDecomposed(const scalar dt)
+{
+    const label nWalls = wallAxis_.size();
+    List<vector*> wallHist(nWalls);
+    contactData s;
+    setArrays(s, wallHist);
+    s.image = domain_->image();
+    s.nWalls = nWalls;
+    s.wallAxis = wallAxis_.cdata();
+    s.wallPos = wallPos_.cdata();
+    s.wallSign = wallSign_.cdata();
+    s.wallU = wallU_.cdata();
+    s.dt = dt;
+    s.updateHistory = (dt > 0);
+    s.wallForce = wallForce_.data();
+
+    // The threads' ranges of own particles (the list's ranges cover the
+    // ghosts' rows too)
+    auto own = [&](const label i) { return min(i, s.nOwned); };
+
+    if (dt > 0)
+    {
+        const int nT = s.threadStart->size() - 1;
+        std::vector<scalar> d2(nT, 0);
+        auto drift = [&]()
+        {
+            const int t = omp_get_thread_num();
+            d2[t] = kickDrift
+            (
+                own((*s.threadStart)[t]), own((*s.threadStart)[t + 1]), dt
+            );
+        };
+        if (nT > 1)
+        {
+            #pragma omp parallel num_threads(nT)
+            drift();
+        }
+        else
+        {
+            drift();
+        }
+
+        // The rebuild decision of all processes: 2 a non-finite position
+        // somewhere, 1 a particle moved more than skin/2
+        const bool expired = listExpired(d2);
+        label flag = nonFinite_ ? 2 : (expired ? 1 : 0);
+        reduce(flag, maxOp<label>());
+        forAll(wallDisplacement_, wi)
+        {
+            wallDisplacement_[wi] += dt*wallU_[wi];
+        }
+        if (flag == 2)
+        {
+            nonFinite_ = true;
+            return;     // on every process: the watchdog stops the run
+        }
+        if (flag == 1)
+        {
+            rebuildDecomposed(false);
+            setArrays(s, wallHist);
+        }
+        else
+        {
+            exchange_->updateGhosts(cloud_);
+        }
+    }
+
+    const int nT = s.threadStart->size() - 1;
+    model_->prepare(nT, nWalls);
+    auto forces = [&]()
+    {
+        const int t = omp_get_thread_num();
+        initForces(s, (*s.threadStart)[t], (*s.threadStart)[t + 1]);
+        model_->threadForces(s, t);
+        #pragma omp barrier
+        model_->applySpills(s, t);
+        if (dt > 0 && !extra_)
+        {
+            kick(own((*s.threadStart)[t]), own((*s.threadStart)[t + 1]), 0.5*dt);
+        }
+    };
+    if (nT > 1)
+    {
+        #pragma omp parallel num_threads(nT)
+        forces();
+    }
+    else
+    {
+        forces();
+    }
+
+    // (this process's share: the module sums them over the processes)
+    model_->mergeStatistics(s);
+    nPairContacts_ = s.nPairContacts;
+    nWallContacts_ = s.nWallContacts;
+    maxOverlap_ = s.maxOverlapRatio;
+
+    if (extra_)
+    {
+        extra_->add(cloud_, cloud_.f, cloud_.torque);
+        if (dt > 0)
+        {
+            kick(0, s.nOwned, 0.5*dt);
+        }
+    }
+
+    if (dt > 0)
+    {
+        ++nSteps_;
+    }
+}
+
+
 void Foam::dem::demSolver::setAddedInertia
 (
     const scalarField& mass,
@@ -569,7 +833,12 @@ void Foam::dem::demSolver::snapshot()
         new state
         {
             cloud_, *list_, nSteps_, wallDisplacement_, wallForce_,
-            external_, nPairContacts_, nWallContacts_, maxOverlap_
+            external_,
+            autoPtr<particleExchange>
+            (
+                exchange_ ? new particleExchange(*exchange_) : nullptr
+            ),
+            nPairContacts_, nWallContacts_, maxOverlap_
         }
     );
 }
@@ -588,6 +857,10 @@ void Foam::dem::demSolver::restoreSnapshot()
     wallDisplacement_ = s.wallDisplacement;
     wallForce_ = s.wallForce;
     external_ = s.external;
+    exchange_.reset
+    (
+        s.exchange ? new particleExchange(*s.exchange) : nullptr
+    );
     nPairContacts_ = s.nPairContacts;
     nWallContacts_ = s.nWallContacts;
     maxOverlap_ = s.maxOverlap;
@@ -598,9 +871,9 @@ void Foam::dem::demSolver::restoreSnapshot()
 Foam::scalar Foam::dem::demSolver::maxSpeed() const
 {
     scalar v2 = 0;
-    for (const vector& v : cloud_.v)
+    for (label i = 0; i < nOwned(); ++i)
     {
-        const scalar m2 = magSqr(v);
+        const scalar m2 = magSqr(cloud_.v[i]);
         v2 = (m2 > v2 || !std::isfinite(m2)) ? m2 : v2;
     }
     return std::sqrt(v2);
@@ -609,7 +882,14 @@ Foam::scalar Foam::dem::demSolver::maxSpeed() const
 
 void Foam::dem::demSolver::refresh()
 {
-    list_->build(cloud_, *domain_);
+    if (exchange_)
+    {
+        rebuildDecomposed(false);
+    }
+    else
+    {
+        list_->build(cloud_, *domain_);
+    }
     step(0);
 }
 
@@ -617,9 +897,13 @@ void Foam::dem::demSolver::refresh()
 Foam::scalar Foam::dem::demSolver::solidFraction() const
 {
     scalar Vs = 0;
-    for (const scalar r : cloud_.radius)
+    for (label i = 0; i < nOwned(); ++i)
     {
-        Vs += 4.0/3.0*constant::mathematical::pi*pow3(r);
+        Vs += 4.0/3.0*constant::mathematical::pi*pow3(cloud_.radius[i]);
+    }
+    if (exchange_)
+    {
+        reduce(Vs, sumOp<scalar>());
     }
     return Vs/domain_->volume();
 }
@@ -638,6 +922,12 @@ void Foam::dem::demSolver::contacts
     pairs.clear();
     wallContacts.setSize(n);
     wallContacts = 0;
+
+    if (exchange_)
+    {
+        contactsDecomposed(pairs, wallContacts);
+        return;
+    }
 
     for (label i = 0; i < n; ++i)
     {
@@ -663,6 +953,151 @@ void Foam::dem::demSolver::contacts
 }
 
 
+void Foam::dem::demSolver::contactsDecomposed
+(
+    DynamicList<labelPair>& pairs,
+    labelList& wallContacts
+) const
+{
+    // This process's share by ids (a pair with a ghost on the process of
+    // the lower id, as the kernel counts it), then all processes' shares
+    const label nOwn = nOwned();
+    const label* off = list_->offsets();
+    const label* nbr = list_->nbr();
+    const labelList& id = cloud_.id;
+    const label me = Pstream::myProcNo();
+
+    List<List<labelPair>> procPairs(Pstream::nProcs());
+    List<labelList> procWall(Pstream::nProcs());
+    DynamicList<labelPair> own;
+    for (label i = 0; i < cloud_.size(); ++i)
+    {
+        for (label k = off[i]; k < off[i + 1]; ++k)
+        {
+            const label j = nbr[k];
+            const bool counted =
+                j < nOwn
+              ? (i < nOwn || id[j] < id[i])
+              : (i < nOwn && id[i] < id[j]);
+            const vector d(domain_->minimumImage(cloud_.x[i] - cloud_.x[j]));
+            if
+            (
+                counted
+             && magSqr(d) < sqr(cloud_.radius[i] + cloud_.radius[j])
+            )
+            {
+                own.append(labelPair(id[i], id[j]));
+            }
+        }
+    }
+    procPairs[me].transfer(own);
+    labelList& w = procWall[me];
+    w.setSize(2*nOwn);
+    for (label i = 0; i < nOwn; ++i)
+    {
+        label c = 0;
+        forAll(wallAxis_, wi)
+        {
+            const scalar gap =
+                wallSign_[wi]*(cloud_.x[i][wallAxis_[wi]] - wallPos_[wi]);
+            c += gap < cloud_.radius[i];
+        }
+        w[2*i] = id[i];
+        w[2*i + 1] = c;
+    }
+    Pstream::gatherList(procPairs);
+    Pstream::scatterList(procPairs);
+    Pstream::gatherList(procWall);
+    Pstream::scatterList(procWall);
+
+    pairs.clear();
+    for (const List<labelPair>& pp : procPairs)
+    {
+        pairs.append(pp);
+    }
+    wallContacts.setSize(nParticles());
+    wallContacts = 0;
+    for (const labelList& pw : procWall)
+    {
+        for (label k = 0; k < pw.size(); k += 2)
+        {
+            wallContacts[pw[k]] = pw[k + 1];
+        }
+    }
+}
+
+
+Foam::label Foam::dem::demSolver::nParticles() const
+{
+    label n = nOwned();
+    if (exchange_)
+    {
+        reduce(n, sumOp<label>());
+    }
+    return n;
+}
+
+
+Foam::scalar Foam::dem::demSolver::kineticEnergy() const
+{
+    scalar e = 0;
+    for (label i = 0; i < nOwned(); ++i)
+    {
+        e += 0.5*cloud_.mass[i]*magSqr(cloud_.v[i])
+           + 0.5/cloud_.invInertia[i]*magSqr(cloud_.omega[i]);
+    }
+    if (exchange_)
+    {
+        reduce(e, sumOp<scalar>());
+    }
+    return e;
+}
+
+
+void Foam::dem::demSolver::gather(particleCloud& all) const
+{
+    const label nOwn = nOwned();
+    particleCloud own(cloud_);
+    own.reorder(identity(nOwn));
+    List<particleCloud> parts(Pstream::nProcs());
+    parts[Pstream::myProcNo()] = own;
+    if (exchange_)
+    {
+        // Every process's own particles to every other
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        for (label r = 0; r < Pstream::nProcs(); ++r)
+        {
+            if (r != Pstream::myProcNo())
+            {
+                UOPstream os(r, bufs);
+                own.forEachArray([&](const auto& a) { os << a; });
+            }
+        }
+        bufs.finishedSends();
+        for (label r = 0; r < Pstream::nProcs(); ++r)
+        {
+            if (r != Pstream::myProcNo())
+            {
+                UIPstream is(r, bufs);
+                parts[r].forEachArray([&](auto& a) { is >> a; });
+            }
+        }
+    }
+    particleCloud joined;
+    for (const particleCloud& p : parts)
+    {
+        joined.append(p);
+    }
+    labelList order(joined.size());
+    forAll(joined.id, i)
+    {
+        order[joined.id[i]] = i;
+    }
+    joined.reorder(order);
+    all = std::move(joined);
+}
+
+
 void Foam::dem::demSolver::print(Ostream& os) const
 {
     scalar Dmin = GREAT, Dmax = 0;
@@ -671,10 +1106,23 @@ void Foam::dem::demSolver::print(Ostream& os) const
         Dmin = min(Dmin, 2*r);
         Dmax = max(Dmax, 2*r);
     }
+    label n = nOwned(), nPairs = list_->nPairs();
+    if (exchange_)
+    {
+        reduce(Dmin, minOp<scalar>());
+        reduce(Dmax, maxOp<scalar>());
+        reduce(n, sumOp<label>());
+        reduce(nPairs, sumOp<label>());
+    }
+    const scalar phi = solidFraction();
 
-    os  << "    " << cloud_.size() << " spheres, D in [" << Dmin << ", "
+    os  << "    " << n << " spheres, D in [" << Dmin << ", "
         << Dmax << "] m, rho = " << rho_ << " kg/m^3, solid fraction "
-        << solidFraction() << nl;
+        << phi << nl;
+    if (exchange_)
+    {
+        exchange_->print(os, cloud_);
+    }
     domain_->print(os);
     model_->print(os);
     if (mag(gravity_) > 0)
@@ -682,7 +1130,7 @@ void Foam::dem::demSolver::print(Ostream& os) const
         os  << "    gravity " << gravity_ << " m/s^2" << nl;
     }
     os  << "    neighbour list: skin " << list_->skin() << " m ("
-        << skinD_ << " Dmax), " << list_->nPairs() << " pairs listed,"
+        << skinD_ << " Dmax), " << nPairs << " pairs listed,"
         << " particles sorted every " << sortInterval_ << " builds; "
         << nThreadsFor(cloud_.size()) << " thread(s) of "
         << omp_get_max_threads() << nl
@@ -694,23 +1142,17 @@ void Foam::dem::demSolver::print(Ostream& os) const
 
 void Foam::dem::demSolver::writeParticles(Ostream& os) const
 {
-    using namespace binaryState;
-    const label n = cloud_.size();
-    os.writeEntry("nParticles", n);
-    os.writeEntry("nSteps", nSteps_);
-    os.writeEntry("wallDisplacement", wallDisplacement_);
-    os.writeEntry("wallForce", wallForce_);
-    os.writeEntry("nPairContacts", nPairContacts_);
-    os.writeEntry("nWallContacts", nWallContacts_);
-    os.writeEntry("maxOverlap", maxOverlap_);
-    forParticleBlocks
-    (
-        cloud_,
-        [&](const char* key, const auto& list)
-        {
-            writeBlock(os, key, list.cdata(), n);
-        }
-    );
+    // (decomposed: this process's own particles)
+    stateHeader h;
+    h.n = nOwned();
+    h.nSteps = nSteps_;
+    h.wallDisplacement = wallDisplacement_;
+    h.wallForce = wallForce_;
+    h.nPairContacts = nPairContacts_;
+    h.nWallContacts = nWallContacts_;
+    h.maxOverlap = maxOverlap_;
+    h.write(os);
+    writeParticleArrays(os, cloud_, h.n);
 }
 
 
@@ -722,41 +1164,238 @@ void Foam::dem::demSolver::writeContacts(Ostream& os) const
 
 void Foam::dem::demSolver::readParticles(Istream& is)
 {
-    using namespace binaryState;
-    const label n = readEntry<label>(is, "nParticles");
-    cloud_.setSize(n);
-    nSteps_ = readEntry<label>(is, "nSteps");
-    const List<vector> disp(readEntry<List<vector>>(is, "wallDisplacement"));
-    if (disp.size() != wallDisplacement_.size())
+    stateHeader h;
+    h.read(is);
+    if (h.wallDisplacement.size() != wallDisplacement_.size())
     {
         FatalIOErrorInFunction(is)
-            << "The saved state has " << disp.size() << " walls; the case"
-            << " has " << wallDisplacement_.size() << exit(FatalIOError);
+            << "The saved state has " << h.wallDisplacement.size()
+            << " walls; the case has " << wallDisplacement_.size()
+            << exit(FatalIOError);
     }
-    wallDisplacement_ = disp;
-    wallForce_ = readEntry<List<vector>>(is, "wallForce");
-    nPairContacts_ = readEntry<label>(is, "nPairContacts");
-    nWallContacts_ = readEntry<label>(is, "nWallContacts");
-    maxOverlap_ = readEntry<scalar>(is, "maxOverlap");
-
-    forParticleBlocks
-    (
-        cloud_,
-        [&](const char* key, auto& list)
-        {
-            readBlock(is, key, list.data(), n);
-        }
-    );
+    cloud_.setSize(h.n);
+    nSteps_ = h.nSteps;
+    wallDisplacement_ = h.wallDisplacement;
+    wallForce_ = h.wallForce;
+    nPairContacts_ = h.nPairContacts;
+    nWallContacts_ = h.nWallContacts;
+    maxOverlap_ = h.maxOverlap;
+    readParticleArrays(is, cloud_);
     cloud_.setMasses(rho_);
     checkExternal();
+}
+
+
+void Foam::dem::demSolver::joinStates
+(
+    const UPtrList<Istream>& states,
+    const UPtrList<Istream>& splits,
+    const UPtrList<Istream>& contacts,
+    Ostream& state,
+    Ostream& contactsById
+)
+{
+    using namespace binaryState;
+    const label nProcs = states.size();
+    List<stateHeader> heads(nProcs);
+    List<particleCloud> clouds(nProcs);
+    List<labelListList> sendTo(nProcs);
+    forAll(heads, p)
+    {
+        Istream& is = const_cast<Istream&>(states[p]);
+        heads[p].read(is);
+        clouds[p].setSize(heads[p].n);
+        readParticleArrays(is, clouds[p]);
+
+        Istream& ss = const_cast<Istream&>(splits[p]);
+        readEntry<labelVector>(ss, "blocks");
+        const label np = readEntry<label>(ss, "nProcs");
+        readEntry<label>(ss, "nOwned");
+        sendTo[p] = readEntry<labelListList>(ss, "sendTo");
+        if (np != nProcs || heads[p].nSteps != heads[0].nSteps)
+        {
+            FatalIOErrorInFunction(ss)
+                << "Processor " << p << "'s particles are of a run on " << np
+                << " processes at DEM step " << heads[p].nSteps << "; the"
+                << " first's of " << nProcs << " processes at step "
+                << heads[0].nSteps << exit(FatalIOError);
+        }
+    }
+
+    // The whole state: particles in id order, wall forces and counts summed
+    stateHeader whole(heads[0]);
+    whole.n = 0;
+    whole.wallForce = Zero;
+    whole.nPairContacts = whole.nWallContacts = 0;
+    particleCloud all;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        whole.n += heads[p].n;
+        forAll(whole.wallForce, wi)
+        {
+            whole.wallForce[wi] += heads[p].wallForce[wi];
+        }
+        whole.nPairContacts += heads[p].nPairContacts;
+        whole.nWallContacts += heads[p].nWallContacts;
+        whole.maxOverlap = max(whole.maxOverlap, heads[p].maxOverlap);
+        all.append(clouds[p]);
+    }
+    labelList order(whole.n, -1);
+    forAll(all.id, i)
+    {
+        if (all.id[i] < 0 || all.id[i] >= whole.n || order[all.id[i]] >= 0)
+        {
+            FatalErrorInFunction
+                << "Particle id " << all.id[i] << " is not one of 0 .. "
+                << whole.n - 1 << " once: the processors' states do not"
+                << " belong together" << exit(FatalError);
+        }
+        order[all.id[i]] = i;
+    }
+    all.reorder(order);
+    whole.write(state);
+    writeParticleArrays(state, all, whole.n);
+
+    // The contact histories by ids: each process's list over its own
+    // particles and its ghosts (which came from the other processes in
+    // rank order, sendTo's particles of each)
+    const label nWalls = whole.wallDisplacement.size();
+    pairHistories byId;
+    List<vectorField> wallHist(nWalls, vectorField(whole.n, Zero));
+    label nBuilds = 0;
+    for (label p = 0; p < nProcs; ++p)
+    {
+        particleCloud ids;
+        ids.id = clouds[p].id;
+        for (label r = 0; r < nProcs; ++r)
+        {
+            if (r != p)
+            {
+                for (const label i : sendTo[r][p])
+                {
+                    ids.id.append(clouds[r].id[i]);
+                }
+            }
+        }
+        neighbourList list(0, 0);
+        list.setSizes(ids.id.size(), nWalls);
+        list.read(const_cast<Istream&>(contacts[p]), ids.id.size());
+        list.historiesById(ids, heads[p].n, byId);
+        nBuilds = max(nBuilds, list.nBuilds());
+        for (label wi = 0; wi < nWalls; ++wi)
+        {
+            for (label i = 0; i < heads[p].n; ++i)
+            {
+                wallHist[wi][ids.id[i]] = list.wallHistory(wi)[i];
+            }
+        }
+    }
+    labelList a(byId.size()), b(byId.size());
+    List<vector> h(byId.size());
+    label k = 0;
+    for (const auto& rec : byId)
+    {
+        a[k] = label(rec.first & 0xffffffffu);
+        b[k] = label(rec.first >> 32);
+        h[k] = rec.second;
+        ++k;
+    }
+    contactsById.writeEntry("byId", nBuilds);
+    contactsById.writeEntry("nPairs", byId.size());
+    contactsById.writeEntry("nWalls", nWalls);
+    writeBlock(contactsById, "a", a.cdata(), a.size());
+    writeBlock(contactsById, "b", b.cdata(), b.size());
+    writeBlock(contactsById, "history", h.cdata(), h.size());
+    for (const vectorField& w : wallHist)
+    {
+        writeBlock(contactsById, "wallHistory", w.cdata(), w.size());
+    }
 }
 
 
 void Foam::dem::demSolver::readContacts(Istream& is)
 {
     makeList();
+
+    // Histories by ids (a split run's states joined): the list anew
+    token t(is);
+    if (t.isWord() && t.wordToken() == "byId")
+    {
+        using namespace binaryState;
+        label nBuilds;
+        is >> nBuilds;
+        endStatement(is);
+        list_->setBuilds(nBuilds);
+        const label nPairs = readEntry<label>(is, "nPairs");
+        const label nWalls = readEntry<label>(is, "nWalls");
+        if (nWalls != wallAxis_.size())
+        {
+            FatalIOErrorInFunction(is)
+                << "The saved contacts are for " << nWalls << " walls; the"
+                << " case has " << wallAxis_.size() << exit(FatalIOError);
+        }
+        labelList a(nPairs), b(nPairs);
+        List<vector> h(nPairs);
+        readBlock(is, "a", a.data(), nPairs);
+        readBlock(is, "b", b.data(), nPairs);
+        readBlock(is, "history", h.data(), nPairs);
+        pairHistories byId;
+        forAll(a, k)
+        {
+            byId[pairKey(a[k], b[k])] = h[k];
+        }
+        // (the wall histories in id order, the particles too)
+        labelList at(cloud_.size());
+        forAll(cloud_.id, i)
+        {
+            at[cloud_.id[i]] = i;
+        }
+        for (label wi = 0; wi < nWalls; ++wi)
+        {
+            vectorField w(cloud_.size());
+            readBlock(is, "wallHistory", w.data(), w.size());
+            forAll(w, k)
+            {
+                list_->wallHistory(wi)[at[k]] = w[k];
+            }
+        }
+        if (exchange_)
+        {
+            list_->build(cloud_, *domain_, byId);
+            rebuildDecomposed(true);
+        }
+        else
+        {
+            list_->build(cloud_, *domain_, byId);
+        }
+        splitRead_ = false;
+        setTimeStep();
+        return;
+    }
+    is.putBack(t);
+
     list_->read(is, cloud_.size());
+    if (exchange_ && !splitRead_)
+    {
+        // A whole state: this process's part of it, its ghosts and list
+        rebuildDecomposed(true);
+    }
+    splitRead_ = false;
     setTimeStep();
+}
+
+
+void Foam::dem::demSolver::writeSplit(Ostream& os) const
+{
+    exchange_->write(os);
+}
+
+
+void Foam::dem::demSolver::readSplit(Istream& is)
+{
+    makeList();
+    exchange_->restore(is, cloud_);
+    splitRead_ = true;
 }
 
 

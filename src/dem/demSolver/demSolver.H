@@ -34,6 +34,18 @@ Description
     (gravity), the contact model's threadForces and applySpills, and kick
     (the second half kick, the same code as the first).
 
+    Decomposed (decompose(), a parallel run's boxDecomposition): the
+    particles are split between the processes by particleExchange. The
+    cloud then holds this process's own particles first (nOwned()) and
+    ghost copies of other processes' particles after them; only the own
+    ones are integrated. A step then runs as: kickDrift of the own
+    particles; the rebuild decision over all processes (one reduction);
+    at a build, migration, sort and new ghosts (rebuildDecomposed),
+    otherwise the ghosts' positions and velocities refreshed; forces and
+    the second kick. The wall forces and the contact statistics are this
+    process's share; the time step and the list's skin are those of all
+    particles.
+
 SourceFiles
     demSolver.C
 
@@ -47,6 +59,7 @@ SourceFiles
 #include "neighbourList.H"
 #include "contactModel.H"
 #include "extraForces.H"
+#include "particleExchange.H"
 #include "labelPair.H"
 #include "DynamicList.H"
 #include "autoPtr.H"
@@ -112,6 +125,17 @@ class demSolver
         //- Forces another module adds at every step (not owned), or null
         extraForces* extra_;
 
+        //- A decomposed state was read (readSplit): the contacts read next
+        //  are this process's list
+        bool splitRead_;
+
+        //- A decomposed run's split of the particles (null: every
+        //  particle is this process's)
+        autoPtr<particleExchange> exchange_;
+
+        //- The ghosts' cut-off: 2 rMax + skin at least (m)
+        scalar ghostCut_;
+
         //- What a snapshot keeps (the watchdog's last good state)
         struct state
         {
@@ -121,6 +145,7 @@ class demSolver
             List<vector> wallDisplacement;
             List<vector> wallForce;
             bool external;
+            autoPtr<particleExchange> exchange;
             label nPairContacts;
             label nWallContacts;
             scalar maxOverlap;
@@ -138,6 +163,21 @@ class demSolver
 
         //- external_ from the current external forces and torques
         void checkExternal();
+
+        //- A decomposed run's list build: the particles redistributed
+        //  (initial: from the whole cloud every process holds), sorted,
+        //  their ghosts made, the list built (collective)
+        void rebuildDecomposed(const bool initial);
+
+        //- step() of a decomposed run
+        void stepDecomposed(const scalar dt);
+
+        //- contacts() of a decomposed run
+        void contactsDecomposed
+        (
+            DynamicList<labelPair>& pairs,
+            labelList& wallContacts
+        ) const;
 
 
         // Steps of step()
@@ -232,6 +272,11 @@ public:
             //  (fileDict: the particle file, for the message)
             void checkWalls(const dictionary& fileDict) const;
 
+            //- Split the particles between the processes with the blocks
+            //  of a decomposition (none if it is one block), before
+            //  initialise() or readContacts()
+            void decompose(const boxDecomposition& decomposition);
+
             //- Masses, list, time step and the forces of the initial state
             //  (no history increment)
             void initialise();
@@ -257,6 +302,17 @@ public:
             const particleCloud& cloud() const { return cloud_; }
             const neighbourList& neighbours() const { return *list_; }
 
+            //- Whether the particles are split between processes
+            bool decomposed() const { return exchange_.valid(); }
+
+            //- The particles of this process: the first nOwned() of the
+            //  cloud (all of them unless decomposed; the rest are ghost
+            //  copies of other processes' particles)
+            label nOwned() const
+            {
+                return exchange_ ? exchange_->nOwned() : cloud_.size();
+            }
+
             scalar contactTime() const { return tc_; }
             const word& stiffestContact() const { return stiffest_; }
             scalar deltaT() const { return dt_; }
@@ -275,8 +331,20 @@ public:
             //- Solid fraction of the box
             scalar solidFraction() const;
 
+            //- Number of particles of all processes
+            label nParticles() const;
+
+            //- Kinetic energy of the particles of all processes (J)
+            scalar kineticEnergy() const;
+
+            //- The particles of all processes, in id order (decomposed:
+            //  gathered, collective; otherwise the cloud reordered)
+            void gather(particleCloud& all) const;
+
             //- The touching particle pairs (overlap > 0, periodic images
-            //  included) and the number of wall contacts of each particle
+            //  included) and the number of wall contacts of each particle.
+            //  Decomposed: of all processes (collective), the particles
+            //  numbered by id
             void contacts
             (
                 DynamicList<labelPair>& pairs,
@@ -295,8 +363,32 @@ public:
             //- Read the particles (sizes from the stream)
             void readParticles(Istream& is);
 
-            //- Read the contacts; then the solver is ready to step
+            //- Read the contacts; then the solver is ready to step. A
+            //  decomposed solver that read a whole state (a serial run's,
+            //  or a run's whose processes held all particles) splits it
+            //  here
             void readContacts(Istream& is);
+
+            //- A decomposed run's split (where the ghosts go), written
+            //  beside the state; read between readParticles() and
+            //  readContacts()
+            void writeSplit(Ostream& os) const;
+            void readSplit(Istream& is);
+
+            //- Join the states of a decomposed run's processes (for each,
+            //  its particle state, split and contacts, in rank order) into
+            //  one whole state: the particles in id order, and the contact
+            //  histories by the pairs' ids, which readContacts() of any
+            //  run takes (its list is then built anew: the continued run
+            //  is not bitwise the one that went on split)
+            static void joinStates
+            (
+                const UPtrList<Istream>& states,
+                const UPtrList<Istream>& splits,
+                const UPtrList<Istream>& contacts,
+                Ostream& state,
+                Ostream& contactsById
+            );
 };
 
 

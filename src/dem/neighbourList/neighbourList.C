@@ -326,6 +326,34 @@ void Foam::dem::neighbourList::carryHistory(const label r0, const label r1)
 }
 
 
+void Foam::dem::neighbourList::carryHistory
+(
+    const particleCloud& cloud,
+    const pairHistories& byId,
+    const label r0,
+    const label r1
+)
+{
+    if (byId.empty())
+    {
+        return;
+    }
+    const label* id = cloud.id.cdata();
+    for (label i = r0; i < r1; ++i)
+    {
+        for (label k = offsets_[i]; k < offsets_[i + 1]; ++k)
+        {
+            const label j = nbr_[k];
+            const auto iter = byId.find(pairKey(id[i], id[j]));
+            if (iter != byId.end())
+            {
+                history_[k] = id[i] < id[j] ? iter->second : -iter->second;
+            }
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::dem::neighbourList::neighbourList
@@ -441,6 +469,92 @@ void Foam::dem::neighbourList::build
         oldOffsets_.clear();
         oldNbr_.clear();
         oldHistory_.clear();
+    }
+}
+
+
+void Foam::dem::neighbourList::build
+(
+    particleCloud& cloud,
+    const boxDomain& domain,
+    const pairHistories& byId
+)
+{
+    const label n = cloud.size();
+
+    #pragma omp single
+    {
+        bin(cloud, domain);
+        oldIndex_ = identity(n);
+        rowBuffer_.resize(omp_get_num_threads());
+        rowLength_.assign(n, 0);
+        offsets_.assign(n + 1, 0);
+    }
+
+    const int t = omp_get_thread_num();
+    const int nT = omp_get_num_threads();
+    const label r0 = label((long(n)*t)/nT);
+    const label r1 = label((long(n)*(t + 1))/nT);
+
+    std::vector<label>& buf = rowBuffer_[t];
+    buf.clear();
+    search(cloud, domain, r0, r1, buf);
+
+    #pragma omp barrier
+    #pragma omp single
+    {
+        for (label i = 0; i < n; ++i)
+        {
+            offsets_[i + 1] = offsets_[i] + rowLength_[i];
+        }
+        nbr_.resize(offsets_[n]);
+        history_.assign(offsets_[n], Zero);
+    }
+
+    std::copy(buf.begin(), buf.end(), nbr_.begin() + offsets_[r0]);
+    carryHistory(cloud, byId, r0, r1);
+
+    #pragma omp barrier
+    #pragma omp single
+    {
+        x0_ = cloud.x;
+        ++nBuilds_;
+        partition();
+    }
+}
+
+
+void Foam::dem::neighbourList::sortByCell
+(
+    particleCloud& cloud,
+    const boxDomain& domain
+)
+{
+    bin(cloud, domain);
+    sort(cloud);
+}
+
+
+void Foam::dem::neighbourList::historiesById
+(
+    const particleCloud& cloud,
+    const label nOwned,
+    pairHistories& byId
+) const
+{
+    const label n = label(offsets_.size()) - 1;
+    const label* id = cloud.id.cdata();
+    for (label i = 0; i < n; ++i)
+    {
+        for (label k = offsets_[i]; k < offsets_[i + 1]; ++k)
+        {
+            const label j = nbr_[k];
+            const vector& h = history_[k];
+            if ((i < nOwned || j < nOwned) && h != vector::zero)
+            {
+                byId[pairKey(id[i], id[j])] = id[i] < id[j] ? h : -h;
+            }
+        }
     }
 }
 

@@ -39,6 +39,11 @@ Description
     those for particles of other ranges, which their threads add in thread
     order, so the results are deterministic for a given number of threads.
 
+    In a decomposed run (see particleExchange) the list is built over the
+    own particles and the ghosts alike; build(cloud, domain, byId) takes
+    the pairs' histories by id, since a redistribution changes every
+    index, and the kernel skips pairs of two ghosts.
+
 SourceFiles
     neighbourList.C
 
@@ -52,6 +57,8 @@ SourceFiles
 #include "Istream.H"
 #include "Ostream.H"
 #include <vector>
+#include <unordered_map>
+#include <cstdint>
 
 namespace Foam
 {
@@ -69,6 +76,19 @@ int nThreadsFor(const label n);
 
 //- Particles per thread below which fewer threads are used
 constexpr label minParticlesPerThread = 500;
+
+
+//- Tangential histories of particle pairs by their ids: the key of the
+//  pair (a, b) is pairKey(a, b), the history is that of the lower id
+//  against the higher (how a decomposed run carries histories across a
+//  redistribution of the particles, whose indices all change)
+typedef std::unordered_map<std::uint64_t, vector> pairHistories;
+
+inline std::uint64_t pairKey(const label a, const label b)
+{
+    const std::uint64_t lo(a < b ? a : b), hi(a < b ? b : a);
+    return (hi << 32) | lo;
+}
 
 
 class neighbourList
@@ -147,6 +167,15 @@ class neighbourList
             //  list: a pair (a, b) of it is in the row of a or of b
             void carryHistory(const label r0, const label r1);
 
+            //- The history of the rows r0 .. r1 - 1 from the pairs' ids
+            void carryHistory
+            (
+                const particleCloud& cloud,
+                const pairHistories& byId,
+                const label r0,
+                const label r1
+            );
+
 
 public:
 
@@ -161,6 +190,9 @@ public:
 
         label nBuilds() const { return nBuilds_; }
 
+        //- Continue the count of builds (a state whose list is built anew)
+        void setBuilds(const label n) { nBuilds_ = n; }
+
         label nPairs() const { return label(nbr_.size()); }
 
         //- Size the wall histories (before the first build)
@@ -171,6 +203,41 @@ public:
         //  parallel (orphaned work-sharing); outside one, serially. The
         //  result does not depend on the number of threads.
         void build(particleCloud& cloud, const boxDomain& domain);
+
+        //- Rebuild the list after the particles were redistributed
+        //  between processes (a decomposed run: the first nOwned are this
+        //  process's, the rest ghost copies of other processes'): no sort
+        //  (sortByCell sorts the own ones before the ghosts are added),
+        //  the history of each pair from byId. Called like build()
+        void build
+        (
+            particleCloud& cloud,
+            const boxDomain& domain,
+            const pairHistories& byId
+        );
+
+        //- Whether the next build is one that sorts
+        bool sortDue() const
+        {
+            return sortInterval_ > 0 && nBuilds_ % sortInterval_ == 0;
+        }
+
+        //- Reorder the particles and their wall histories in cell order
+        //  (serially)
+        void sortByCell(particleCloud& cloud, const boxDomain& domain);
+
+        //- The touching pairs' histories by their ids (nonzero ones of
+        //  pairs with one particle below nOwned at least) into byId
+        void historiesById
+        (
+            const particleCloud& cloud,
+            const label nOwned,
+            pairHistories& byId
+        ) const;
+
+        //- The wall histories (wall, particle), to keep them in step
+        //  with the particles when these are exchanged
+        List<vectorField>& wallHistories() { return wallHistory_; }
 
         //- Largest displacement squared since the last build
         //  (minimum image in periodic directions)

@@ -79,6 +79,34 @@ void Foam::dem::particleCloud::reorder(const labelUList& order)
 }
 
 
+void Foam::dem::particleCloud::append(const particleCloud& other)
+{
+    auto add = [](auto& a, const auto& b)
+    {
+        const label n0 = a.size();
+        a.setSize(n0 + b.size());
+        forAll(b, k)
+        {
+            a[n0 + k] = b[k];
+        }
+    };
+    add(id, other.id);
+    add(radius, other.radius);
+    add(mass, other.mass);
+    add(invMass, other.invMass);
+    add(invInertia, other.invInertia);
+    add(invMassKick, other.invMassKick);
+    add(invInertiaKick, other.invInertiaKick);
+    add(x, other.x);
+    add(v, other.v);
+    add(omega, other.omega);
+    add(f, other.f);
+    add(torque, other.torque);
+    add(fExt, other.fExt);
+    add(torqueExt, other.torqueExt);
+}
+
+
 Foam::scalar Foam::dem::particleCloud::kineticEnergy() const
 {
     scalar e = 0;

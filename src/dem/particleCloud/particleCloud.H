@@ -94,8 +94,30 @@ public:
         //- Set the masses and inertias of solid spheres of density rho
         void setMasses(const scalar rho);
 
-        //- Reorder: new particle i is old particle order[i]
+        //- Reorder: new particle i is old particle order[i] (a shorter
+        //  order keeps those particles only)
         void reorder(const labelUList& order);
+
+        //- Append the particles of another cloud
+        void append(const particleCloud& other);
+
+        //- Every per-particle array, in one fixed order (for the exchange
+        //  of particles between processes)
+        template<class Action>
+        void forEachArray(Action act)
+        {
+            act(id); act(radius); act(mass); act(invMass); act(invInertia);
+            act(invMassKick); act(invInertiaKick); act(x); act(v);
+            act(omega); act(f); act(torque); act(fExt); act(torqueExt);
+        }
+        template<class Action>
+        void forEachArray(Action act) const
+        {
+            const_cast<particleCloud&>(*this).forEachArray
+            (
+                [&](const auto& a) { act(a); }
+            );
+        }
 
         //- Translational and rotational kinetic energy (J)
         scalar kineticEnergy() const;

@@ -86,6 +86,13 @@ struct contactData
     vector* f = nullptr;
     vector* torque = nullptr;
 
+    // The first nOwned particles are this process's; in a decomposed run
+    // the rest are ghost copies of other processes' particles: their pairs
+    // with each other and their walls are skipped, and a pair of an own
+    // particle and a ghost is counted on the process of the lower id
+    label nOwned = 0;
+    const label* id = nullptr;
+
     // Neighbour list
     const label* offsets = nullptr;
     const label* nbr = nullptr;

@@ -111,7 +111,7 @@ bool Foam::functionObjects::bulkShearRate::read(const dictionary& dict)
 
 Foam::scalarList Foam::functionObjects::bulkShearRate::sample() const
 {
-    const dem::particleCloud& c = module().solver().cloud();
+    const dem::particleCloud& c = module().allParticles();
     const scalar H = module().domain().L()[gap_];
     const scalar zLow = 0.5*(1 - bulkFraction_)*H;
     const scalar zHigh = H - zLow;

@@ -106,7 +106,7 @@ Foam::labelList Foam::functionObjects::contactClusters::clusterSizes
 Foam::scalarList Foam::functionObjects::contactClusters::sample() const
 {
     const dem::demSolver& s = module().solver();
-    const label n = s.cloud().size();
+    const label n = s.nParticles();
 
     DynamicList<labelPair> pairs;
     labelList wallContacts;

@@ -63,7 +63,7 @@ Foam::functionObjects::coordinationNumber::coordinationNumber
 Foam::scalarList Foam::functionObjects::coordinationNumber::sample() const
 {
     const dem::demSolver& s = module().solver();
-    const label n = s.cloud().size();
+    const label n = s.nParticles();
 
     DynamicList<labelPair> pairs;
     labelList wallContacts;

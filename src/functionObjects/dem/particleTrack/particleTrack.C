@@ -61,7 +61,7 @@ bool Foam::functionObjects::particleTrack::read(const dictionary& dict)
 {
     demFunctionObject::read(dict);
     ids_ = inputChecks::getList<labelList>(dict, "ids", "Particle ids to track");
-    const label n = module().cloud().size();
+    const label n = module().solver().nParticles();
     for (const label id : ids_)
     {
         if (id < 0 || id >= n)
@@ -80,7 +80,7 @@ bool Foam::functionObjects::particleTrack::read(const dictionary& dict)
 
 Foam::scalarList Foam::functionObjects::particleTrack::sample() const
 {
-    const dem::particleCloud& c = module().cloud();
+    const dem::particleCloud& c = module().allParticles();
 
     labelList at(c.size());
     forAll(c.id, i)

@@ -157,10 +157,16 @@ void ContactModel<Law>::pairContacts
     const label i = p.i;
     const scalar ri = p.r;
     const scalar mi = p.m;
+    const label nOwned = tp.nOwned;
+    const bool ghostRow = i >= nOwned;
 
     for (label k = off[i]; k < off[i + 1]; ++k)
     {
         const label j = nbr[k];
+        if (ghostRow && j >= nOwned)
+        {
+            continue;       // two ghosts: their own processes' pair
+        }
         scalar dx = p.x.x() - x[j].x();
         scalar dy = p.x.y() - x[j].y();
         scalar dz = p.x.z() - x[j].z();
@@ -225,7 +231,12 @@ void ContactModel<Law>::pairContacts
             tp.sp[d].push_back({j, -F, Tj});
         }
 
-        ++tp.np;
+        // (a pair of an own particle and a ghost is computed on both
+        // processes, bitwise the same with the roles swapped)
+        tp.np +=
+            j < nOwned
+          ? (!ghostRow || tp.id[j] < tp.id[i])
+          : (tp.id[i] < tp.id[j]);
         const scalar Dmin = 2*std::min(ri, rj);
         if (delta*tp.ovD > tp.ovDelta*Dmin)
         {
@@ -307,7 +318,8 @@ void ContactModel<Law>::kernel(contactData& s, const int t) const
     {
         s.x, s.v, s.omega, s.radius, s.mass, s.f, s.torque,
         s.offsets, s.nbr, s.history, s.image, s.dt, s.updateHistory,
-        s.nWalls, ts, ts[t], ts[t + 1], spills_[t], threadWallForce_[t],
+        s.nWalls, ts, ts[t], ts[t + 1], s.nOwned, s.id, spills_[t],
+        threadWallForce_[t],
         0, 0, 0, 1
     };
     for (auto& q : tp.sp)
@@ -322,7 +334,10 @@ void ContactModel<Law>::kernel(contactData& s, const int t) const
 
         vector fi(Zero), ti(Zero);
         pairContacts<Clip, Roll>(tp, p, fi, ti);
-        wallContacts<Clip, Roll>(s, tp, p, fi, ti);
+        if (i < tp.nOwned)
+        {
+            wallContacts<Clip, Roll>(s, tp, p, fi, ti);
+        }
 
         tp.f[i] += fi;
         tp.tq[i] += ti;

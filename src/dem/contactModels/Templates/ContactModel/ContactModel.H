@@ -120,6 +120,10 @@ private:
         const labelList& ts;
         const label i0;
         const label i1;
+        //- Particles below nOwned are this process's; the others are
+        //  ghost copies (a decomposed run), whose forces are not kept
+        const label nOwned;
+        const label* __restrict__ id;
         std::vector<std::vector<spill>>& sp;
         std::vector<vector>& wf;
         label np;
