@@ -5,7 +5,8 @@
 # and contact time, and two corners of its accuracy map (Allrun-map);
 # the dry shear box is sheared with a plausible friction
 # coefficient, writes its time series, VTK files and the stress-strain
-# plot; Allclean removes what Allrun made.
+# plot, serially and with its particles split between 2 processes
+# (./Allrun -parallel); Allclean removes what Allrun made.
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -53,6 +54,28 @@ checkRange "$n" 5 5 "dry shear: VTK files in the series"
 checkGrep dryShear/log.lbmDemFoam "largest overlap" "dry shear: overlap summary"
 grep -q "overlap beyond overlapWarning" dryShear/log.lbmDemFoam \
     && fail "dry shear: overlaps beyond the warning level"
+
+# The same, split between 2 processes (./Allrun -parallel): the trajectories
+# part from the serial run's by round-off that grows in the chaotic flow,
+# so the means over strain 3-15 agree statistically only. Measured: tau
+# 121.0 Pa split against 129.9 serial; 118.8 and 112.2 serial from packing
+# seeds 2 and 3. Asserted: within 20 % of the serial run's, tau/P in
+# range, the VTK series in the case's VTK/
+[ "$(id -u)" -eq 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+rm -rf dryShearParallel
+cp -r "$tutorials/dem/dryShear" dryShearParallel
+(cd dryShearParallel && ./Allclean > /dev/null && ./Allrun -parallel > log.Allrun 2>&1) \
+    || fail "dryShear/Allrun -parallel failed, see dryShearParallel/log.Allrun"
+checkGrep dryShearParallel/log.lbmDemFoam "particles are split between the processes" "dry shear, parallel: particles split"
+s=dryShearParallel/log.summary
+tauP=$(sed -n 's/.*shear stress tau = \([^ ]*\) Pa.*/\1/p' $s)
+muP=$(sed -n 's/.*tau\/P = \(.*\)$/\1/p' $s)
+checkRange "$(awk -v a="$tauP" -v b="$tau" 'BEGIN { print a/b }')" 0.8 1.2 "dry shear, parallel: tau against the serial run's ($tauP and $tau Pa)"
+checkRange "$muP" 0.2 0.6 "dry shear, parallel: friction coefficient tau/P"
+n=$(grep -c '"name"' dryShearParallel/VTK/particles.vtp.series)
+checkRange "$n" 5 5 "dry shear, parallel: VTK files in the series"
+(cd dryShearParallel && ./Allclean > /dev/null)
+ls -d dryShearParallel/processor* > /dev/null 2>&1 && fail "dry shear, parallel: Allclean left processor*/"
 
 (cd dryShear && ./Allclean > /dev/null)
 [ -e dryShear/0 ] && fail "dry shear: Allclean left 0/"
