@@ -12,6 +12,8 @@
 # - a serial state decomposed (decomposeState) and continued split, and a
 #   split state reconstructed (decomposeState -reconstruct) and continued
 #   serially, end as the serial run does, to the same bounds;
+# - the VTK output is a piece per process with a .pvtp summary that VTK's
+#   reader opens as all particles, each once;
 # - a serial run refuses a processor's split state, and a coupled case
 #   refuses decomposition split, each naming what to do.
 #------------------------------------------------------------------------------
@@ -70,7 +72,14 @@ do
     [ -f $c/processor1/$end/particles/split ] || fail "$c: no particles/split at $end"
     compareToSerial $c 0
 done
-ls p221/VTK/particles*.vtp.series > /dev/null 2>&1 || fail "no particle VTK series in p221's VTK/"
+# VTK: a piece per process, their summary read by VTK as all particles once
+vtp="$LBMDEMFOAM_PROJECT_DIR/platforms/$WM_OPTIONS/testTools/readVtkParticles"
+[ -f p221/VTK/particles.pvtp.series ] || fail "no particles.pvtp.series in p221's VTK/"
+last=$(ls p221/VTK/particles_*.pvtp | sort -t_ -k2 -g | tail -1)
+[ -f "${last%.pvtp}/particles_3.vtp" ] || fail "no piece of processor 3 beside $last"
+"$vtp" "$last" > p221/log.readVtk 2>&1 || fail "VTK cannot read $last: $(cat p221/log.readVtk)"
+checkGrep p221/log.readVtk "^points $nP$" "the pieces of $(basename $last) hold $nP particles"
+checkGrep p221/log.readVtk "^ids 0 $((nP - 1)) $nP$" "each particle once in the pieces"
 
 # Split run restarted half-way: bitwise
 decompose r "(2 1 1)"

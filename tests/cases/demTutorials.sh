@@ -72,7 +72,7 @@ tauP=$(sed -n 's/.*shear stress tau = \([^ ]*\) Pa.*/\1/p' $s)
 muP=$(sed -n 's/.*tau\/P = \(.*\)$/\1/p' $s)
 checkRange "$(awk -v a="$tauP" -v b="$tau" 'BEGIN { print a/b }')" 0.8 1.2 "dry shear, parallel: tau against the serial run's ($tauP and $tau Pa)"
 checkRange "$muP" 0.2 0.6 "dry shear, parallel: friction coefficient tau/P"
-n=$(grep -c '"name"' dryShearParallel/VTK/particles.vtp.series)
+n=$(grep -c '"name"' dryShearParallel/VTK/particles.pvtp.series)
 checkRange "$n" 5 5 "dry shear, parallel: VTK files in the series"
 (cd dryShearParallel && ./Allclean > /dev/null)
 ls -d dryShearParallel/processor* > /dev/null 2>&1 && fail "dry shear, parallel: Allclean left processor*/"

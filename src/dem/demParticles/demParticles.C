@@ -210,15 +210,15 @@ Foam::demParticles::demParticles
             << overlapWarning_ << ")" << endl;
     }
 
-    // The master writes all particles (gathered when split), into the
-    // case's VTK/
-    if (writeVTK_ && Pstream::master())
+    // Into the case's VTK/: the master writes all particles, or, split,
+    // each process its own as a piece and the master their summary
+    if (writeVTK_ && (split_ || Pstream::master()))
     {
         vtk_.reset
         (
             new dem::particleVtkWriter
             (
-                runTime.globalPath()/"VTK", name, runTime.value()
+                runTime.globalPath()/"VTK", name, runTime.value(), split_
             )
         );
     }
@@ -526,35 +526,44 @@ bool Foam::demParticles::writeState() const
         [&](Ostream& os) { solver_.writeContacts(os); }
     );
 
-    // (all processes gather, the master writes)
-    const dem::particleCloud& c = allParticles();
     if (vtk_)
     {
-        const label n = c.size();
-        const scalarField D(2*c.radius);
-        scalarField id(n);
+        // (split: this process's own particles, a piece)
+        const dem::particleCloud& c = solver_.cloud();
+        const label n = solver_.nOwned();
+        scalarField D(n), id(n);
         forAll(id, i)
         {
+            D[i] = 2*c.radius[i];
             id[i] = c.id[i];
         }
         auto vec = [](const vectorField& f)
         {
             return reinterpret_cast<const double*>(f.cdata());
         };
-        vtk_->write
-        (
-            runTime_.timeName(),
-            runTime_.value(),
-            n,
-            vec(c.x),
-            {
-                {"diameter", 1, D.cdata()},
-                {"velocity", 3, vec(c.v)},
-                {"omega", 3, vec(c.omega)},
-                {"force", 3, vec(c.f)},
-                {"id", 1, id.cdata()}
-            }
-        );
+        const std::vector<dem::particleVtkWriter::field> fields
+        {
+            {"diameter", 1, D.cdata()},
+            {"velocity", 3, vec(c.v)},
+            {"omega", 3, vec(c.omega)},
+            {"force", 3, vec(c.f)},
+            {"id", 1, id.cdata()}
+        };
+        if (split_)
+        {
+            vtk_->writePiece
+            (
+                runTime_.timeName(), runTime_.value(), n, vec(c.x), fields,
+                Pstream::myProcNo(), Pstream::nProcs()
+            );
+        }
+        else
+        {
+            vtk_->write
+            (
+                runTime_.timeName(), runTime_.value(), n, vec(c.x), fields
+            );
+        }
     }
 
     return true;

@@ -112,8 +112,10 @@ Usage
     process's own particles into processor<N>/<time>/particles/, with the
     file split (where its ghosts go), and restarts from them bitwise; it
     also continues a whole state (a serial run's, decomposed by
-    decomposeState). The function objects and the VTK output see all
-    particles, gathered.
+    decomposeState). The function objects see all particles, gathered;
+    the VTK output is one piece per process (VTK/particles_<time>/
+    particles_<N>.vtp) with the summary VTK/particles_<time>.pvtp that
+    ParaView opens as one, in the series VTK/particles.pvtp.series.
 
 SourceFiles
     demParticles.C
@@ -173,8 +175,8 @@ class demParticles
         //  the box (decomposition split), not held whole by every one
         bool split_;
 
-        //- All particles gathered (split: for the function objects and
-        //  the VTK output), and the time index they are of
+        //- All particles gathered (split: for the function objects), and
+        //  the time index they are of
         mutable dem::particleCloud all_;
         mutable label allIndex_;
 

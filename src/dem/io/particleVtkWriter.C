@@ -12,12 +12,14 @@
 #include <vtkPointData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <fstream>
+#include <cstdio>
+#include <sys/stat.h>
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-std::string Foam::dem::particleVtkWriter::write
+vtkPolyData* Foam::dem::particleVtkWriter::polyData
 (
-    const std::string& timeName,
-    const double time,
     const long n,
     const double* points,
     const std::vector<field>& fields
@@ -38,12 +40,91 @@ std::string Foam::dem::particleVtkWriter::write
         verts->InsertNextCell(1, &id);
     }
 
-    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    vtkPolyData* poly = vtkPolyData::New();
     poly->SetPoints(pts);
     poly->SetVerts(verts);
     addFields(poly->GetPointData(), fields, n);
+    return poly;
+}
 
+
+std::string Foam::dem::particleVtkWriter::write
+(
+    const std::string& timeName,
+    const double time,
+    const long n,
+    const double* points,
+    const std::vector<field>& fields
+)
+{
+    auto poly = vtkSmartPointer<vtkPolyData>::Take(polyData(n, points, fields));
     return writeTime<vtkXMLPolyDataWriter>(poly.Get(), timeName, time);
+}
+
+
+std::string Foam::dem::particleVtkWriter::writePiece
+(
+    const std::string& timeName,
+    const double time,
+    const long n,
+    const double* points,
+    const std::vector<field>& fields,
+    const int rank,
+    const int nRanks
+)
+{
+    const std::string stem = name_ + "_" + timeName;
+    ::mkdir(dir_.c_str(), 0755);
+    ::mkdir((dir_ + "/" + stem).c_str(), 0755);
+
+    auto poly = vtkSmartPointer<vtkPolyData>::Take(polyData(n, points, fields));
+    addTimeValue(poly.Get(), time);
+    const std::string piece =
+        dir_ + "/" + stem + "/" + name_ + "_" + std::to_string(rank) + ".vtp";
+    if (!writeXml<vtkXMLPolyDataWriter>(poly.Get(), piece))
+    {
+        return std::string();
+    }
+    if (rank != 0)
+    {
+        return piece;
+    }
+
+    // The summary (the XML layout of VTK's PPolyData format, which its
+    // parallel writer would write through its own MPI controller)
+    const std::string summary = stem + ".pvtp";
+    const std::string tmp = dir_ + "/" + summary + ".tmp";
+    {
+        std::ofstream os(tmp);
+        os  << "<?xml version=\"1.0\"?>\n"
+            << "<VTKFile type=\"PPolyData\" version=\"1.0\""
+            << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+            << "  <PPolyData GhostLevel=\"0\">\n    <PPointData>\n";
+        for (const field& fld : fields)
+        {
+            os  << "      <PDataArray type=\"Float64\" Name=\"" << fld.name
+                << "\" NumberOfComponents=\"" << fld.nComponents << "\"/>\n";
+        }
+        os  << "    </PPointData>\n    <PPoints>\n"
+            << "      <PDataArray type=\"Float64\" Name=\"Points\""
+            << " NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+        for (int r = 0; r < nRanks; ++r)
+        {
+            os  << "    <Piece Source=\"" << stem << "/" << name_ << "_" << r
+                << ".vtp\"/>\n";
+        }
+        os  << "  </PPolyData>\n</VTKFile>\n";
+        if (!os.good())
+        {
+            return std::string();
+        }
+    }
+    if (std::rename(tmp.c_str(), (dir_ + "/" + summary).c_str()) != 0)
+    {
+        return std::string();
+    }
+    series_.add(summary, time);
+    return piece;
 }
 
 

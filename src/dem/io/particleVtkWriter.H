@@ -26,6 +26,8 @@ SourceFiles
 
 #include "vtkFileWriter.H"
 
+class vtkPolyData;
+
 namespace Foam
 {
 namespace dem
@@ -42,15 +44,18 @@ class particleVtkWriter
 public:
 
     //- Construct for a directory and base name; keeps the entries of an
-    //  existing series file up to startTime (restarts)
+    //  existing series file up to startTime (restarts). Pieces (particles
+    //  split between processes): the series lists .pvtp summaries
+    //  (<name>.pvtp.series)
     particleVtkWriter
     (
         const std::string& dir,
         const std::string& name,
-        const double startTime
+        const double startTime,
+        const bool pieces = false
     )
     :
-        vtkFileWriter(dir, name, "vtp", startTime)
+        vtkFileWriter(dir, name, pieces ? "pvtp" : "vtp", startTime)
     {}
 
     //- Write one time: n points (x y z interleaved) with point fields;
@@ -59,6 +64,33 @@ public:
     (
         const std::string& timeName,
         const double time,
+        const long n,
+        const double* points,
+        const std::vector<field>& fields
+    );
+
+    //- Write one time of particles split between processes: this
+    //  process's n particles as piece <name>_<time>/<name>_<rank>.vtp,
+    //  and, on rank 0, the summary <name>_<time>.pvtp of the nRanks
+    //  pieces that ParaView opens as one, entered in the series; returns
+    //  the piece written (empty on failure)
+    std::string writePiece
+    (
+        const std::string& timeName,
+        const double time,
+        const long n,
+        const double* points,
+        const std::vector<field>& fields,
+        const int rank,
+        const int nRanks
+    );
+
+
+private:
+
+    //- The poly data of n points (x y z interleaved) with point fields
+    static vtkPolyData* polyData
+    (
         const long n,
         const double* points,
         const std::vector<field>& fields
