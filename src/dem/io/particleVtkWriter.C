@@ -12,8 +12,6 @@
 #include <vtkPointData.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include <fstream>
-#include <cstdio>
 #include <sys/stat.h>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -92,38 +90,25 @@ std::string Foam::dem::particleVtkWriter::writePiece
 
     // The summary (the XML layout of VTK's PPolyData format, which its
     // parallel writer would write through its own MPI controller)
-    const std::string summary = stem + ".pvtp";
-    const std::string tmp = dir_ + "/" + summary + ".tmp";
+    std::string text =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"PPolyData\" version=\"1.0\""
+        " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        "  <PPolyData GhostLevel=\"0\">\n    <PPointData>\n"
+      + summaryArrays(fields)
+      + "    </PPointData>\n    <PPoints>\n"
+        "      <PDataArray type=\"Float64\" Name=\"Points\""
+        " NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+    for (int r = 0; r < nRanks; ++r)
     {
-        std::ofstream os(tmp);
-        os  << "<?xml version=\"1.0\"?>\n"
-            << "<VTKFile type=\"PPolyData\" version=\"1.0\""
-            << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-            << "  <PPolyData GhostLevel=\"0\">\n    <PPointData>\n";
-        for (const field& fld : fields)
-        {
-            os  << "      <PDataArray type=\"Float64\" Name=\"" << fld.name
-                << "\" NumberOfComponents=\"" << fld.nComponents << "\"/>\n";
-        }
-        os  << "    </PPointData>\n    <PPoints>\n"
-            << "      <PDataArray type=\"Float64\" Name=\"Points\""
-            << " NumberOfComponents=\"3\"/>\n    </PPoints>\n";
-        for (int r = 0; r < nRanks; ++r)
-        {
-            os  << "    <Piece Source=\"" << stem << "/" << name_ << "_" << r
-                << ".vtp\"/>\n";
-        }
-        os  << "  </PPolyData>\n</VTKFile>\n";
-        if (!os.good())
-        {
-            return std::string();
-        }
+        text += "    <Piece Source=\"" + stem + "/" + name_ + "_"
+            + std::to_string(r) + ".vtp\"/>\n";
     }
-    if (std::rename(tmp.c_str(), (dir_ + "/" + summary).c_str()) != 0)
+    text += "  </PPolyData>\n</VTKFile>\n";
+    if (!writeSummary(stem + ".pvtp", text, time))
     {
         return std::string();
     }
-    series_.add(summary, time);
     return piece;
 }
 

@@ -10,7 +10,7 @@
 #include <vtkCellData.h>
 #include <vtkXMLImageDataWriter.h>
 
-#include <fstream>
+#include <sstream>
 #include <sys/stat.h>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -90,46 +90,32 @@ std::string Foam::lbm::latticeVtkWriter::writePiece
             whole[d] = std::max(whole[d], b[d] + b[3 + d]);
         }
     }
-    const std::string summary = stem + ".pvti";
-    const std::string tmp = dir_ + "/" + summary + ".tmp";
+    std::ostringstream os;
+    os.precision(17);
+    os  << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"PImageData\" version=\"1.0\""
+        << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        << "  <PImageData WholeExtent=\"0 " << whole[0] << " 0 "
+        << whole[1] << " 0 " << whole[2] << "\" GhostLevel=\"0\""
+        << " Origin=\"0 0 0\" Spacing=\"" << dx << " " << dx << " "
+        << dx << "\">\n    <PCellData>\n" << summaryArrays(fields)
+        << "    </PCellData>\n";
+    for (std::size_t r = 0; r < blocks.size(); ++r)
     {
-        std::ofstream os(tmp);
-        os.precision(17);
-        os  << "<?xml version=\"1.0\"?>\n"
-            << "<VTKFile type=\"PImageData\" version=\"1.0\""
-            << " byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-            << "  <PImageData WholeExtent=\"0 " << whole[0] << " 0 "
-            << whole[1] << " 0 " << whole[2] << "\" GhostLevel=\"0\""
-            << " Origin=\"0 0 0\" Spacing=\"" << dx << " " << dx << " "
-            << dx << "\">\n    <PCellData>\n";
-        for (const field& fld : fields)
+        const std::array<int, 6>& b = blocks[r];
+        os  << "    <Piece Extent=\"";
+        for (int d = 0; d < 3; ++d)
         {
-            os  << "      <PDataArray type=\"Float64\" Name=\"" << fld.name
-                << "\" NumberOfComponents=\"" << fld.nComponents << "\"/>\n";
+            os  << (d ? " " : "") << b[d] << " " << b[d] + b[3 + d];
         }
-        os  << "    </PCellData>\n";
-        for (std::size_t r = 0; r < blocks.size(); ++r)
-        {
-            const std::array<int, 6>& b = blocks[r];
-            os  << "    <Piece Extent=\"";
-            for (int d = 0; d < 3; ++d)
-            {
-                os  << (d ? " " : "") << b[d] << " " << b[d] + b[3 + d];
-            }
-            os  << "\" Source=\"" << stem << "/" << name_ << "_" << r
-                << ".vti\"/>\n";
-        }
-        os  << "  </PImageData>\n</VTKFile>\n";
-        if (!os.good())
-        {
-            return std::string();
-        }
+        os  << "\" Source=\"" << stem << "/" << name_ << "_" << r
+            << ".vti\"/>\n";
     }
-    if (std::rename(tmp.c_str(), (dir_ + "/" + summary).c_str()) != 0)
+    os  << "  </PImageData>\n</VTKFile>\n";
+    if (!writeSummary(stem + ".pvti", os.str(), time))
     {
         return std::string();
     }
-    series_.add(summary, time);
 
     return piece;
 }

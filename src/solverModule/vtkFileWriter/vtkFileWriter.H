@@ -105,6 +105,21 @@ protected:
     );
 
 
+    //- The declarations of the fields' arrays in a parallel summary
+    //  (.pvti, .pvtp: the layout of VTK's parallel XML formats)
+    static std::string summaryArrays(const std::vector<field>& fields);
+
+    //- Write a parallel summary file of the given text into the directory
+    //  (through a temporary and a rename: a reader never sees half of
+    //  it) and enter it in the series; false on failure
+    bool writeSummary
+    (
+        const std::string& summary,
+        const std::string& text,
+        const double time
+    );
+
+
 public:
 
     const std::string& seriesFile() const { return series_.file(); }

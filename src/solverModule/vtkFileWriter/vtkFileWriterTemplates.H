@@ -18,6 +18,8 @@ Description
 #include <vtkFieldData.h>
 
 #include <sys/stat.h>
+#include <fstream>
+#include <cstdio>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -90,6 +92,47 @@ std::string Foam::vtkFileWriter::writeTime
     series_.add(fileName, time);
 
     return dir_ + "/" + fileName;
+}
+
+
+inline std::string Foam::vtkFileWriter::summaryArrays
+(
+    const std::vector<field>& fields
+)
+{
+    std::string text;
+    for (const field& fld : fields)
+    {
+        text += "      <PDataArray type=\"Float64\" Name=\"" + fld.name
+            + "\" NumberOfComponents=\"" + std::to_string(fld.nComponents)
+            + "\"/>\n";
+    }
+    return text;
+}
+
+
+inline bool Foam::vtkFileWriter::writeSummary
+(
+    const std::string& summary,
+    const std::string& text,
+    const double time
+)
+{
+    const std::string tmp = dir_ + "/" + summary + ".tmp";
+    {
+        std::ofstream os(tmp);
+        os  << text;
+        if (!os.good())
+        {
+            return false;
+        }
+    }
+    if (std::rename(tmp.c_str(), (dir_ + "/" + summary).c_str()) != 0)
+    {
+        return false;
+    }
+    series_.add(summary, time);
+    return true;
 }
 
 
