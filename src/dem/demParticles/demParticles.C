@@ -86,9 +86,12 @@ Foam::demParticles::demParticles
     totalSteps_(0)
 {
     Info<< "Particles (DEM) from " << dict_.objectPath() << nl;
-    if (Pstream::parRun())
+
+    // How a parallel run holds the particles (checked in serial runs too:
+    // the case's input, whatever the run). A coupling to the fluid needs
+    // every particle on every process
+    word how;
     {
-        // A coupling to the fluid needs every particle on every process
         bool coupled = false;
         const dictionary* modules =
             runTime.controlDict().findDict("modules");
@@ -104,12 +107,9 @@ Foam::demParticles::demParticles
                 );
             }
         }
-        const word how
+        how = dict_.getOrDefault<word>
         (
-            dict_.getOrDefault<word>
-            (
-                "decomposition", coupled ? "replicated" : "split"
-            )
+            "decomposition", coupled ? "replicated" : "split"
         );
         if (how != "split" && how != "replicated")
         {
@@ -131,6 +131,9 @@ Foam::demParticles::demParticles
                 " decomposition replicated (the default of a coupled case)"
             );
         }
+    }
+    if (Pstream::parRun())
+    {
         split_ = (how == "split");
         if (split_)
         {
