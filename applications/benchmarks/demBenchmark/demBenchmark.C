@@ -43,6 +43,11 @@ Usage
       - \par -skin <s>      neighbour skin in Dmax (default 0.1), both codes
       - \par -noLiggghts    time lbmDemFoam only
       - \par -host          also time the lbmDemFoam binary (host overhead)
+      - \par -split         also time 'mpirun -np 2 lbmDemFoam -parallel'
+        with the particles split between the 2 processes (decomposition
+        split, blocks (2 1 1)) against LIGGGHTS on 2 ranks, from the same
+        packing and warm-up; its rate is that of the last progress interval
+        (the timed steps), from rank 0, which waits for the other
       - \par -yield         LIGGGHTS ranks yield when idle; with
         OMP_WAIT_POLICY=passive in the environment, the fair choice on a
         machine that other processes keep busy
@@ -192,6 +197,7 @@ struct options
     bool liggghts;
     bool yield;
     bool host;
+    bool split;
     int maxThreads;
     fileName tmp;
 };
@@ -319,6 +325,104 @@ void timeHost
 }
 
 
+//- The particle-steps/s of the last progress line of a log, or -1
+scalar lastRate(const fileName& log)
+{
+    std::ifstream is(log);
+    std::string line;
+    scalar rate = -1;
+    while (std::getline(is, line))
+    {
+        const std::size_t k = line.find("particle-steps/s ");
+        if (line.find("particles: ") != std::string::npos && k != std::string::npos)
+        {
+            rate = std::atof(line.c_str() + k + 17);
+        }
+    }
+    return rate;
+}
+
+
+//- The whole application with the particles split between 2 processes,
+//  opt.repeats times, against LIGGGHTS on 2 ranks (ligDir), from the same
+//  unwarmed packing: the rate of the timed steps after the warm-up
+void timeSplit
+(
+    const options& opt,
+    const dictionary& dict,
+    const boxDomain& box,
+    const scalar L,
+    const label steps,
+    const scalar deltaT,
+    const fileName& ligDir
+)
+{
+    const fileName c(opt.tmp/"split");
+    mkDir(c/"system");
+    mkDir(c/"constant");
+    {
+        OFstream os(c/"constant/particlesProperties");
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object particlesProperties; }" << nl
+            << particleText(opt.skin).c_str() << nl << "writeVTK no;" << nl;
+    }
+    {
+        OFstream os(c/"constant"/boxDomain::dictName);
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object " << boxDomain::dictName << "; }" << nl
+            << boxText(L).c_str() << nl;
+    }
+    {
+        // (the last progress line covers the timed steps only)
+        OFstream os(c/"system/controlDict");
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object controlDict; }" << nl
+            << "application lbmDemFoam; startFrom startTime;"
+            << " startTime 0; stopAt endTime; endTime "
+            << (opt.warmup + steps - 0.5)*deltaT << ";"
+            << " deltaT 1; writeControl timeStep; writeInterval "
+            << 10*(opt.warmup + steps) << "; reportInterval " << steps
+            << "; modules { particles { libs (DEM); } }" << nl;
+    }
+    {
+        OFstream os(c/"system/decomposeParDict");
+        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
+            << " object decomposeParDict; }" << nl
+            << "numberOfSubdomains 2; method simple; coeffs { n (2 1 1); }"
+            << nl;
+    }
+    dem::demSolver fresh(dict, box);
+    shearPacking(fresh);
+    dem::particleFile::write(c/"0/particles/initial", fresh.cloud());
+    const label n = fresh.cloud().size();
+
+    List<scalar> ours, peer;
+    for (label r = 0; r < opt.repeats; ++r)
+    {
+        std::system(("rm -rf '" + c + "'/processor*").c_str());
+        const std::string cmd =
+            "cd '" + c + "' && OMP_NUM_THREADS=1 mpirun --allow-run-as-root"
+            " --oversubscribe -np 2 lbmDemFoam -parallel > log 2>&1";
+        if (std::system(cmd.c_str()) != 0)
+        {
+            Warning << "the split run failed, see " << c/"log" << endl;
+            return;
+        }
+        ours.append(lastRate(c/"log"));
+        if (opt.liggghts)
+        {
+            peer.append(liggghtsRate(ligDir, 2, opt.yield));
+        }
+    }
+    const scalar a = median(ours);
+    const scalar b = opt.liggghts ? median(peer) : 0;
+    Info<< "particles " << n << " ranks 2 lbmDemFoam(split) " << a
+        << " LIGGGHTS " << b << " ratio " << (b > 0 ? a/b : 0)
+        << "    (load " << loadAverage() << "; lbmDemFoam " << ours
+        << ", LIGGGHTS " << peer << ")" << endl;
+}
+
+
 //- The benchmark of about N particles: packing, LIGGGHTS input, warm-up,
 //  the timed runs of each thread count (and the host once)
 void benchmark(const argList& args, const options& opt, const label N)
@@ -381,6 +485,10 @@ void benchmark(const argList& args, const options& opt, const label N)
     {
         timeHost(opt, dict, box, L, n, steps, solver.deltaT());
     }
+    if (opt.split)
+    {
+        timeSplit(opt, dict, box, L, steps, solver.deltaT(), ligDir);
+    }
     Info<< endl;
 }
 
@@ -407,6 +515,12 @@ int main(int argc, char *argv[])
     argList::addBoolOption("host", "Also time the lbmDemFoam binary");
     argList::addBoolOption
     (
+        "split",
+        "Also time mpirun -np 2 lbmDemFoam -parallel, particles split,"
+        " against LIGGGHTS on 2 ranks"
+    );
+    argList::addBoolOption
+    (
         "yield",
         "LIGGGHTS ranks yield when idle (mpi_yield_when_idle; use with"
         " OMP_WAIT_POLICY=passive for lbmDemFoam) on a loaded machine"
@@ -425,6 +539,7 @@ int main(int argc, char *argv[])
         !args.found("noLiggghts") && std::system("command -v liggghts > /dev/null") == 0;
     opt.yield = args.found("yield");
     opt.host = args.found("host");
+    opt.split = args.found("split");
     opt.maxThreads = omp_get_max_threads();
 
     char tmpl[] = "/tmp/demBenchmarkXXXXXX";
