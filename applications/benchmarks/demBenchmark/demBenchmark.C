@@ -272,20 +272,21 @@ void timeThreads
 }
 
 
-//- The whole application on a case of the same unwarmed packing, as it
-//  starts from it (the host's per-step bookkeeping)
-void timeHost
+//- A case of the benchmark's box and unwarmed packing in c, run for
+//  nSteps DEM steps with progress lines every reportInterval; returns the
+//  number of particles
+label writeCase
 (
+    const fileName& c,
     const options& opt,
     const dictionary& dict,
     const boxDomain& box,
     const scalar L,
-    const label n,
-    const label steps,
+    const label nSteps,
+    const label reportInterval,
     const scalar deltaT
 )
 {
-    const fileName c(opt.tmp/("case" + Foam::name(n)));
     mkDir(c/"system");
     mkDir(c/"constant");
     {
@@ -306,14 +307,36 @@ void timeHost
             << " object controlDict; }" << nl
             << "application lbmDemFoam; startFrom startTime;"
             << " startTime 0; stopAt endTime; endTime "
-            << (opt.warmup + steps + 0.5)*deltaT << ";"
+            << (nSteps - 0.5)*deltaT << ";"
             << " deltaT 1; writeControl timeStep; writeInterval "
-            << 10*(opt.warmup + steps) << "; reportInterval " << opt.warmup
+            << 10*nSteps << "; reportInterval " << reportInterval
             << "; modules { particles { libs (DEM); } }" << nl;
     }
     dem::demSolver fresh(dict, box);
     shearPacking(fresh);
     dem::particleFile::write(c/"0/particles/initial", fresh.cloud());
+    return fresh.cloud().size();
+}
+
+
+//- The whole application on a case of the same unwarmed packing, as it
+//  starts from it (the host's per-step bookkeeping)
+void timeHost
+(
+    const options& opt,
+    const dictionary& dict,
+    const boxDomain& box,
+    const scalar L,
+    const label n,
+    const label steps,
+    const scalar deltaT
+)
+{
+    const fileName c(opt.tmp/("case" + Foam::name(n)));
+    writeCase
+    (
+        c, opt, dict, box, L, opt.warmup + steps + 1, opt.warmup, deltaT
+    );
     const std::string cmd =
         "OMP_NUM_THREADS=1 lbmDemFoam -case '" + c
       + "' > '" + c + "/log' 2>&1";
@@ -357,33 +380,12 @@ void timeSplit
     const fileName& ligDir
 )
 {
+    // (the last progress line covers the timed steps only)
     const fileName c(opt.tmp/"split");
-    mkDir(c/"system");
-    mkDir(c/"constant");
-    {
-        OFstream os(c/"constant/particlesProperties");
-        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
-            << " object particlesProperties; }" << nl
-            << particleText(opt.skin).c_str() << nl << "writeVTK no;" << nl;
-    }
-    {
-        OFstream os(c/"constant"/boxDomain::dictName);
-        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
-            << " object " << boxDomain::dictName << "; }" << nl
-            << boxText(L).c_str() << nl;
-    }
-    {
-        // (the last progress line covers the timed steps only)
-        OFstream os(c/"system/controlDict");
-        os  << "FoamFile { version 2.0; format ascii; class dictionary;"
-            << " object controlDict; }" << nl
-            << "application lbmDemFoam; startFrom startTime;"
-            << " startTime 0; stopAt endTime; endTime "
-            << (opt.warmup + steps - 0.5)*deltaT << ";"
-            << " deltaT 1; writeControl timeStep; writeInterval "
-            << 10*(opt.warmup + steps) << "; reportInterval " << steps
-            << "; modules { particles { libs (DEM); } }" << nl;
-    }
+    const label n = writeCase
+    (
+        c, opt, dict, box, L, opt.warmup + steps, steps, deltaT
+    );
     {
         OFstream os(c/"system/decomposeParDict");
         os  << "FoamFile { version 2.0; format ascii; class dictionary;"
@@ -391,10 +393,6 @@ void timeSplit
             << "numberOfSubdomains 2; method simple; coeffs { n (2 1 1); }"
             << nl;
     }
-    dem::demSolver fresh(dict, box);
-    shearPacking(fresh);
-    dem::particleFile::write(c/"0/particles/initial", fresh.cloud());
-    const label n = fresh.cloud().size();
 
     List<scalar> ours, peer;
     for (label r = 0; r < opt.repeats; ++r)

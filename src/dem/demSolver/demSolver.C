@@ -299,6 +299,13 @@ void Foam::dem::demSolver::setArrays
         wallHist[wi] = list_->wallHistory(wi).data();
     }
     s.wallHistory = wallHist.cdata();
+    s.image = domain_->image();
+    s.nWalls = wallAxis_.size();
+    s.wallAxis = wallAxis_.cdata();
+    s.wallPos = wallPos_.cdata();
+    s.wallSign = wallSign_.cdata();
+    s.wallU = wallU_.cdata();
+    s.wallForce = wallForce_.data();
 }
 
 
@@ -589,15 +596,8 @@ void Foam::dem::demSolver::step(const scalar dt)
     List<vector*> wallHist(nWalls);
     contactData s;
     setArrays(s, wallHist);
-    s.image = domain_->image();
-    s.nWalls = nWalls;
-    s.wallAxis = wallAxis_.cdata();
-    s.wallPos = wallPos_.cdata();
-    s.wallSign = wallSign_.cdata();
-    s.wallU = wallU_.cdata();
     s.dt = dt;
     s.updateHistory = (dt > 0);
-    s.wallForce = wallForce_.data();
 
     const int nT = s.threadStart->size() - 1;
     model_->prepare(nT, nWalls);
@@ -678,17 +678,24 @@ void Foam::dem::demSolver::step(const scalar dt)
         return;
     }
 
+    finishStep(s, dt);
+}
+
+
+void Foam::dem::demSolver::finishStep(contactData& s, const scalar dt)
+{
     model_->mergeStatistics(s);
     nPairContacts_ = s.nPairContacts;
     nWallContacts_ = s.nWallContacts;
     maxOverlap_ = s.maxOverlapRatio;
 
+    // (with extra forces the second kick follows them)
     if (extra_)
     {
         extra_->add(cloud_, cloud_.f, cloud_.torque);
         if (dt > 0)
         {
-            kick(0, cloud_.size(), 0.5*dt);
+            kick(0, nOwned(), 0.5*dt);
         }
     }
 
@@ -705,15 +712,8 @@ void Foam::dem::demSolver::stepDecomposed(const scalar dt)
     List<vector*> wallHist(nWalls);
     contactData s;
     setArrays(s, wallHist);
-    s.image = domain_->image();
-    s.nWalls = nWalls;
-    s.wallAxis = wallAxis_.cdata();
-    s.wallPos = wallPos_.cdata();
-    s.wallSign = wallSign_.cdata();
-    s.wallU = wallU_.cdata();
     s.dt = dt;
     s.updateHistory = (dt > 0);
-    s.wallForce = wallForce_.data();
 
     // The threads' ranges of own particles (the list's ranges cover the
     // ghosts' rows too)
@@ -790,25 +790,8 @@ void Foam::dem::demSolver::stepDecomposed(const scalar dt)
         forces();
     }
 
-    // (this process's share: the module sums them over the processes)
-    model_->mergeStatistics(s);
-    nPairContacts_ = s.nPairContacts;
-    nWallContacts_ = s.nWallContacts;
-    maxOverlap_ = s.maxOverlapRatio;
-
-    if (extra_)
-    {
-        extra_->add(cloud_, cloud_.f, cloud_.torque);
-        if (dt > 0)
-        {
-            kick(0, s.nOwned, 0.5*dt);
-        }
-    }
-
-    if (dt > 0)
-    {
-        ++nSteps_;
-    }
+    // (decomposed: this process's share, which the module sums)
+    finishStep(s, dt);
 }
 
 

@@ -172,6 +172,10 @@ class demSolver
         //- step() of a decomposed run
         void stepDecomposed(const scalar dt);
 
+        //- The end of a step: the contact statistics, the extra forces
+        //  and their kick, the step count
+        void finishStep(contactData& s, const scalar dt);
+
         //- contacts() of a decomposed run
         void contactsDecomposed
         (
@@ -182,8 +186,8 @@ class demSolver
 
         // Steps of step()
 
-            //- The kernel's view of the particle and list arrays (again
-            //  after a rebuild, which reorders the particles)
+            //- The kernel's view of the particle, list and wall arrays
+            //  (again after a rebuild, which reorders the particles)
             void setArrays(contactData& s, List<vector*>& wallHist);
 
             //- First half kick and drift of the particles i0 .. i1 - 1,

@@ -409,6 +409,17 @@ void Foam::dem::neighbourList::build
     const boxDomain& domain
 )
 {
+    buildRows(cloud, domain, nullptr);
+}
+
+
+void Foam::dem::neighbourList::buildRows
+(
+    particleCloud& cloud,
+    const boxDomain& domain,
+    const pairHistories* byId
+)
+{
     const label n = cloud.size();
 
     // Cells, the counting sort and the particle sort: one thread
@@ -416,17 +427,21 @@ void Foam::dem::neighbourList::build
     {
         bin(cloud, domain);
 
-        // Keep the old list (old indices) for the history transfer
-        oldOffsets_ = std::move(offsets_);
-        oldNbr_ = std::move(nbr_);
-        oldHistory_ = std::move(history_);
-
         // oldIndex_[i]: index before this build of the particle now at i
         oldIndex_ = identity(n);
 
-        if (sortInterval_ > 0 && nBuilds_ % sortInterval_ == 0)
+        // Histories by ids: no old list, no sort (the caller sorted)
+        if (!byId)
         {
-            sort(cloud);
+            // Keep the old list (old indices) for the history transfer
+            oldOffsets_ = std::move(offsets_);
+            oldNbr_ = std::move(nbr_);
+            oldHistory_ = std::move(history_);
+
+            if (sortDue())
+            {
+                sort(cloud);
+            }
         }
 
         rowBuffer_.resize(omp_get_num_threads());
@@ -458,7 +473,14 @@ void Foam::dem::neighbourList::build
     // Copy the rows, then move the history of the pairs that were in
     // contact
     std::copy(buf.begin(), buf.end(), nbr_.begin() + offsets_[r0]);
-    carryHistory(r0, r1);
+    if (byId)
+    {
+        carryHistory(cloud, *byId, r0, r1);
+    }
+    else
+    {
+        carryHistory(r0, r1);
+    }
 
     #pragma omp barrier
     #pragma omp single
@@ -480,47 +502,7 @@ void Foam::dem::neighbourList::build
     const pairHistories& byId
 )
 {
-    const label n = cloud.size();
-
-    #pragma omp single
-    {
-        bin(cloud, domain);
-        oldIndex_ = identity(n);
-        rowBuffer_.resize(omp_get_num_threads());
-        rowLength_.assign(n, 0);
-        offsets_.assign(n + 1, 0);
-    }
-
-    const int t = omp_get_thread_num();
-    const int nT = omp_get_num_threads();
-    const label r0 = label((long(n)*t)/nT);
-    const label r1 = label((long(n)*(t + 1))/nT);
-
-    std::vector<label>& buf = rowBuffer_[t];
-    buf.clear();
-    search(cloud, domain, r0, r1, buf);
-
-    #pragma omp barrier
-    #pragma omp single
-    {
-        for (label i = 0; i < n; ++i)
-        {
-            offsets_[i + 1] = offsets_[i] + rowLength_[i];
-        }
-        nbr_.resize(offsets_[n]);
-        history_.assign(offsets_[n], Zero);
-    }
-
-    std::copy(buf.begin(), buf.end(), nbr_.begin() + offsets_[r0]);
-    carryHistory(cloud, byId, r0, r1);
-
-    #pragma omp barrier
-    #pragma omp single
-    {
-        x0_ = cloud.x;
-        ++nBuilds_;
-        partition();
-    }
+    buildRows(cloud, domain, &byId);
 }
 
 

@@ -167,6 +167,15 @@ class neighbourList
             //  list: a pair (a, b) of it is in the row of a or of b
             void carryHistory(const label r0, const label r1);
 
+            //- build() from byId (the pairs' histories by ids: no old
+            //  list, no sort) or, null, from the old list
+            void buildRows
+            (
+                particleCloud& cloud,
+                const boxDomain& domain,
+                const pairHistories* byId
+            );
+
             //- The history of the rows r0 .. r1 - 1 from the pairs' ids
             void carryHistory
             (

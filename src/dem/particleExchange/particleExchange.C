@@ -115,6 +115,28 @@ void Foam::dem::particleExchange::unpack
 }
 
 
+void Foam::dem::particleExchange::keepOnly
+(
+    particleCloud& cloud,
+    List<vectorField>& wallHistory,
+    const labelUList& idx
+)
+{
+    cloud.reorder(idx);
+    for (vectorField& h : wallHistory)
+    {
+        h = vectorField(UIndirectList<vector>(h, idx));
+    }
+    nOwned_ = cloud.size();
+    for (labelList& s : sendTo_)
+    {
+        s.clear();
+    }
+    ghostStart_ = 0;
+    ghostSize_ = 0;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::dem::particleExchange::particleExchange
@@ -170,18 +192,7 @@ void Foam::dem::particleExchange::keepOwned
             own.append(i);
         }
     }
-    cloud.reorder(own);
-    for (vectorField& h : wallHistory)
-    {
-        h = vectorField(UIndirectList<vector>(h, own));
-    }
-    nOwned_ = cloud.size();
-    for (labelList& s : sendTo_)
-    {
-        s.clear();
-    }
-    ghostStart_ = 0;
-    ghostSize_ = 0;
+    keepOnly(cloud, wallHistory, own);
 }
 
 
@@ -252,11 +263,7 @@ void Foam::dem::particleExchange::migrate
 
     // The staying ones first (ghosts dropped), then the arrivals in rank
     // order
-    cloud.reorder(stay);
-    for (vectorField& h : wallHistory)
-    {
-        h = vectorField(UIndirectList<vector>(h, stay));
-    }
+    keepOnly(cloud, wallHistory, stay);
     for (label r = 0; r < nProcs; ++r)
     {
         if (r != me && recvSizes[r] > 0)
@@ -272,12 +279,6 @@ void Foam::dem::particleExchange::migrate
         }
     }
     nOwned_ = cloud.size();
-    for (labelList& s : sendTo_)
-    {
-        s.clear();
-    }
-    ghostStart_ = 0;
-    ghostSize_ = 0;
 }
 
 

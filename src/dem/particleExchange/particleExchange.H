@@ -102,6 +102,15 @@ class particleExchange
             const labelUList& idx
         );
 
+        //- Keep the particles idx (and their wall histories) as this
+        //  process's own, without ghosts
+        void keepOnly
+        (
+            particleCloud& cloud,
+            List<vectorField>& wallHistory,
+            const labelUList& idx
+        );
+
         //- Send the own particles of sendTo_ to the processes that hold
         //  them as ghosts and append those received (ghostStart_,
         //  ghostSize_), in rank order
