@@ -67,8 +67,9 @@ ModuleType& Foam::lbmDemCoupling::lookupModule
 Foam::scalar Foam::lbmDemCoupling::maxOverlap() const
 {
     // The touching pairs from the particle module's neighbour list, which
-    // it built when it read the particles
-    const dem::particleCloud& c = particles_.cloud();
+    // it built when it read the particles (split: all particles gathered,
+    // in id order, and the pairs by ids)
+    const dem::particleCloud& c = particles_.allParticles();
     DynamicList<labelPair> pairs;
     labelList wallContacts;
     particles_.solver().contacts(pairs, wallContacts);
@@ -91,12 +92,12 @@ void Foam::lbmDemCoupling::checkCase() const
     const scalar dx = u.dx();
     const scalar tau = u.tau();
 
-    // Resolution of the smallest particle
+    // Resolution of the smallest particle (split: of all processes)
     const scalar minCells = inputChecks::getScalarOrDefault
     (
         dict_, "minCellsPerDiameter", 4, 1, GREAT
     );
-    const dem::particleCloud& c = particles_.cloud();
+    const dem::particleCloud& c = particles_.allParticles();
     if (c.size())
     {
         const scalar Dmin = 2*min(c.radius);
@@ -226,7 +227,7 @@ void Foam::lbmDemCoupling::checkCase() const
 void Foam::lbmDemCoupling::printSummary(const word& weightingName) const
 {
     const scalar dx = fluid_.units().dx();
-    const dem::particleCloud& c = particles_.cloud();
+    const dem::particleCloud& c = particles_.allParticles();
 
     Info<< "Coupling (partially saturated cells) of " << fluid_.name()
         << " and " << particles_.name() << nl
@@ -246,6 +247,13 @@ void Foam::lbmDemCoupling::printSummary(const word& weightingName) const
     else
     {
         Info<< "    lubrication off" << nl;
+    }
+    if (particles_.split())
+    {
+        Info<< "    particles split between the processes: each imprints"
+            << " its own and its ghosts (within "
+            << particles_.solver().ghostCut() << " m of its block), whose"
+            << " forces go to their owners" << nl;
     }
     if (solidFractionInterval_ > 1)
     {
@@ -276,11 +284,11 @@ Foam::lbmDemCoupling::lbmDemCoupling
     particles_(lookupModule<demParticles>("particles", "particles")),
     force_(),
     torque_(),
+    nForced_(0),
     fixedParticles_(false),
     imprinted_(false),
     implicitSlaved_(true),
     slaved_(),
-    slavedSnapshot_(),
     lubricationWallForce_(fluid_.domain().walls().size(), Zero),
     solidFractionInterval_(1),
     coverAge_(1),
@@ -339,6 +347,14 @@ Foam::lbmDemCoupling::lbmDemCoupling
         (
             dict_, "slavedFluid", {"implicit", "lagged"}, "implicit"
         ) == "implicit";
+    if (implicitSlaved_ && !fixedParticles_)
+    {
+        slaved_.attach(particles_.carrierCloud());
+    }
+    if (particles_.split())
+    {
+        checkSplit();
+    }
 
     solidFractionInterval_ = inputChecks::getLabelOrDefault
     (
@@ -454,7 +470,8 @@ void Foam::lbmDemCoupling::evolve()
         (
             c.x, c.radius, c.v, c.omega,
             particles_.domain().L(), particles_.domain().periodic(),
-            lubricationWalls(), force_, torque_, lubricationWallForce_
+            lubricationWalls(), force_, torque_, lubricationWallForce_,
+            c.size()
         );
     }
     if (lubricationForces_)
@@ -473,7 +490,8 @@ void Foam::lbmDemCoupling::evolve()
         slavedFluid(volume, moment);
         slaved_.beforeParticles
         (
-            c.id, c.v, c.omega, volume, moment, u.rho(), dx, dt,
+            particles_.carrierCloud(), particles_.solver().nOwned(),
+            volume, moment, u.rho(), dx, dt,
             particles_.externalForce(), particles_.externalTorque(),
             addedMass, addedInertia
         );
@@ -485,14 +503,26 @@ void Foam::lbmDemCoupling::evolve()
     if (!fixedParticles_)
     {
         particles_.evolve();
+
+        // (the next imprint takes the ghosts' velocities at the end of
+        // the step)
+        particles_.updateGhosts();
     }
     if (implicit)
     {
-        slaved_.afterParticles(c.id, c.v, c.omega);
+        slaved_.afterParticles
+        (
+            particles_.carrierCloud(), particles_.solver().nOwned()
+        );
     }
     if (lubricationForces_)
     {
         lubricationWallForce_ = lubricationForces_->meanWallForce();
+        if (particles_.split())
+        {
+            Pstream::listCombineGather(lubricationWallForce_, plusEqOp<vector>());
+            Pstream::listCombineScatter(lubricationWallForce_);
+        }
     }
     double t4 = now();
 
@@ -697,7 +727,62 @@ bool Foam::lbmDemCoupling::sumsInPlaneOrder() const
     // processes in rank order, as in the serial sum's plane order
     const lbm::latticeDomain& d = fluid_.domain();
     const labelVector& b = d.decomposition().blocks();
-    return b.x() == 1 && b.y() == 1 && b.z() > 1 && !d.periodic()[2];
+    return
+        !particles_.split()
+     && b.x() == 1 && b.y() == 1 && b.z() > 1 && !d.periodic()[2];
+}
+
+
+void Foam::lbmDemCoupling::checkSplit() const
+{
+    if (fixedParticles_)
+    {
+        inputChecks::fatal
+        (
+            dict_, "particleMotion",
+            "particleMotion fixed with the particles split between the"
+            " processes: fixed particles are imprinted once, whole.\n"
+            "    Use decomposition replicated in "
+          + particles_.dict().name() + " (the default of a coupled case)"
+        );
+    }
+
+    // The ghosts must hold every sphere that reaches this block's cells
+    // (the lattice's blocks are whole cells, up to one cell off the
+    // particles' equal lengths) and every pair lubrication may see
+    // before the next list build
+    const dem::particleCloud& all = particles_.allParticles();
+    const scalar Rmax = all.size() ? max(all.radius) : 0;
+    const scalar dx = fluid_.units().dx();
+    const scalar skin = particles_.solver().skin();
+    const scalar hc = lubrication_ ? lubrication_->cutoff() : 0;
+    const scalar need = max(Rmax + 2*dx, 2*Rmax + skin + hc);
+    const scalar cut = particles_.solver().ghostCut();
+    if (all.size() && cut < need*(1 - 1e-12))
+    {
+        OStringStream os;
+        os  << "Ghosts kept within " << cut << " m of a block, below the "
+            << need << " m the coupling needs (a sphere's radius and two"
+            << " cells, or a contact pair, its skin and lubrication's"
+            << " cut-off " << hc << " m)." << nl
+            << "    A value that works: ghostMargin "
+            << std::ceil(100*(need - 2*Rmax - skin)/(2*Rmax))/100;
+        inputChecks::fatal(particles_.dict(), "ghostMargin", os.str());
+    }
+}
+
+
+Foam::vector Foam::lbmDemCoupling::outstandingMomentum() const
+{
+    vector P = slaved_.outstanding
+    (
+        particles_.cloud(), particles_.solver().nOwned()
+    );
+    if (particles_.split())
+    {
+        reduce(P, sumOp<vector>());
+    }
+    return P;
 }
 
 
@@ -762,7 +847,7 @@ void Foam::lbmDemCoupling::sumOverBlocks
         return;
     }
 
-    // Otherwise summed over the processes in a tree: round-off apart
+    // Otherwise: this block's sums of its own spheres and ghosts
     blockSums(parts, false);
     sums = Zero;
     for (label v = 0; v < nv; ++v)
@@ -772,6 +857,21 @@ void Foam::lbmDemCoupling::sumOverBlocks
             sums[v*n + blockParticle_[k]] += parts[v][k];
         }
     }
+    if (particles_.split())
+    {
+        // The ghosts' parts to their owners; a ghost keeps no sum
+        const dem::particleExchange& ex = particles_.solver().exchange();
+        const label nOwn = ex.nOwned();
+        for (label v = 0; v < nv; ++v)
+        {
+            SubList<Type> values(sums, n, v*n);
+            ex.addToOwners(values);
+            SubList<Type>(values, n - nOwn, nOwn) = Zero;
+        }
+        return;
+    }
+
+    // Replicated: summed over the processes in a tree, round-off apart
     Pstream::listCombineGather(sums, plusEqOp<Type>());
     Pstream::listCombineScatter(sums);
 }
@@ -779,6 +879,7 @@ void Foam::lbmDemCoupling::sumOverBlocks
 
 void Foam::lbmDemCoupling::particleForces()
 {
+    nForced_ = particles_.solver().nOwned();
     if (!fluid_.domain().decomposition().decomposed())
     {
         imprint_->forces(force_, torque_);
@@ -856,7 +957,10 @@ bool Foam::lbmDemCoupling::readState()
         "state",
         [&](Istream& is)
         {
-            slaved_.read(is);
+            slaved_.read
+            (
+                is, particles_.carrierCloud(), particles_.solver().nOwned()
+            );
 
             // The kept cover (a state from before it has none: the
             // geometry is computed at the first step)
@@ -899,7 +1003,11 @@ bool Foam::lbmDemCoupling::writeState() const
         "state", "couplingState",
         [&](Ostream& os)
         {
-            slaved_.write(os);
+            slaved_.write
+            (
+                os, particles_.cloud(), particles_.solver().nOwned(),
+                !particles_.split()
+            );
 
             // A cover still kept at the next step: its step count, its
             // particles and centres, for a restart to remake it

@@ -29,15 +29,27 @@ Description
     fluid's moving bounce-back walls and the particles' plates are the same
     walls by construction.
 
-    In a parallel run every process holds all particles and steps the
-    same DEM (the particles are not decomposed): it imprints the spheres,
-    and their periodic images across split x and y, that reach its block
-    of the lattice, and the force and torque on each sphere are summed over
-    the processes before the DEM step, so that every process has the same
-    particles. Split across a non-periodic z only (a shear cell split
-    across its gap), the sums are taken process after process in the
-    serial sum's plane order, and the run is the serial run, bitwise; split
-    otherwise, they are summed in a tree and agree to round-off.
+    In a parallel run every process imprints the spheres, and their
+    periodic images across split x and y, that reach its block of the
+    lattice. How it holds the particles is the particle module's choice
+    (constant/particlesProperties decomposition):
+    - replicated (the default): every process holds all particles and
+      steps the same DEM; the force and torque on each sphere are summed
+      over the processes before the DEM step. Split across a non-periodic
+      z only (a shear cell split across its gap), the sums are taken
+      process after process in the serial sum's plane order, and the run
+      is the serial run, bitwise; split otherwise, they are summed in a
+      tree and agree to round-off. Each process holds and sums all N
+      particles: for boxes of up to some 1e4 spheres.
+    - split: each process holds its own particles and ghost copies of its
+      neighbours' within 2 Rmax + skin + ghostMargin of its block, which
+      covers every sphere that reaches its cells and every lubricated
+      pair. It imprints those; the ghosts' parts of the force, torque and
+      slaved fluid are added to their owners' (particleExchange::
+      addToOwners), each process steps its own, and the lubrication of a
+      pair with a ghost is kept on the own particle's side. The traffic
+      is the ghosts', not N: for large boxes. It agrees with serial to
+      round-off.
 
     Refused before the first step: particles smaller than
     minCellsPerDiameter cells (default 4: the partially saturated cells drag
@@ -151,6 +163,10 @@ class lbmDemCoupling
         vectorField force_;
         vectorField torque_;
 
+        //- The own particles of that step (split: the first of force_;
+        //  the DEM's sub-steps may have moved particles away since)
+        label nForced_;
+
         //- Particles move (free) or stay as read (fixed: prescribed
         //  velocities, for drag and torque validation)
         bool fixedParticles_;
@@ -162,7 +178,7 @@ class lbmDemCoupling
         //  step that accelerates them (slavedFluid implicit), or one
         //  lattice step late (lagged)
         bool implicitSlaved_;
-        coupling::slavedFluidInertia slaved_, slavedSnapshot_;
+        coupling::slavedFluidInertia slaved_;
 
         //- Lubrication force on each fluid wall in the last step (N)
         List<vector> lubricationWallForce_;
@@ -227,8 +243,12 @@ class lbmDemCoupling
         void slavedFluid(scalarField& volume, scalarField& moment) const;
 
         //- The sums over the blocks can be taken in the serial sum's order
-        //  (a split across a non-periodic z only)
+        //  (a split across a non-periodic z only, the particles replicated)
         bool sumsInPlaneOrder() const;
+
+        //- Split particles: refuse what the split cannot hold (ghosts that
+        //  do not cover the imprint or lubrication, fixed particles)
+        void checkSplit() const;
 
         //- Sum per-sphere values over the blocks into sums (nv values of
         //  n particles, value by value): blockSums(parts, accumulate) gives
@@ -288,6 +308,10 @@ public:
             const vectorField& hydrodynamicForce() const { return force_; }
             const vectorField& hydrodynamicTorque() const { return torque_; }
 
+            //- This process's own particles in those (the first ones;
+            //  split, the rest are ghosts)
+            label nForced() const { return nForced_; }
+
             //- Lubrication force on a wall of the fluid in the last step
             const vector& lubricationWallForce(const label wallI) const
             {
@@ -315,19 +339,17 @@ public:
             virtual void report(Ostream& os) const;
             virtual bool readState();
             virtual bool writeState() const;
-            virtual void snapshot() { slavedSnapshot_ = slaved_; }
+            //- (the slaved fluid's values are carried by the particles,
+            //  whose module keeps their snapshot)
             virtual void restoreSnapshot()
             {
-                slaved_ = slavedSnapshot_;
                 coverAge_ = solidFractionInterval_;
             }
 
             //- Momentum given to the slaved fluid and not yet returned
-            //  (kg m/s): fluid + particles + this is conserved
-            vector outstandingMomentum() const
-            {
-                return slaved_.outstanding();
-            }
+            //  (kg m/s), of all particles: fluid + particles + this is
+            //  conserved
+            vector outstandingMomentum() const;
 };
 
 

@@ -172,7 +172,8 @@ void Foam::coupling::lubricationModels::NguyenLadd::addPairForces
     const vector& L,
     const FixedList<bool, 3>& periodic,
     vectorField& F,
-    vectorField& T
+    vectorField& T,
+    const label nOwned
 ) const
 {
     const label n = x.size();
@@ -216,7 +217,7 @@ void Foam::coupling::lubricationModels::NguyenLadd::addPairForces
         {
             for (label j = head[k]; j >= 0; j = next[j])
             {
-                if (j <= i)
+                if (j <= i || (i >= nOwned && j >= nOwned))
                 {
                     continue;
                 }
@@ -261,10 +262,11 @@ void Foam::coupling::lubricationModels::NguyenLadd::addWallForces
     const List<wall>& walls,
     vectorField& F,
     vectorField& T,
-    List<vector>& wallF
+    List<vector>& wallF,
+    const label nOwned
 ) const
 {
-    const label n = x.size();
+    const label n = min(x.size(), nOwned);
     const scalar hc = max(hcNormal_, hcTangential_);
 
     forAll(walls, wi)
@@ -303,15 +305,16 @@ void Foam::coupling::lubricationModels::NguyenLadd::addForces
     const List<wall>& walls,
     vectorField& F,
     vectorField& T,
-    List<vector>& wallF
+    List<vector>& wallF,
+    const label nOwned
 ) const
 {
     if (x.empty())
     {
         return;
     }
-    addPairForces(x, R, v, omega, L, periodic, F, T);
-    addWallForces(x, R, v, omega, L, walls, F, T, wallF);
+    addPairForces(x, R, v, omega, L, periodic, F, T, nOwned);
+    addWallForces(x, R, v, omega, L, walls, F, T, wallF, nOwned);
 }
 
 

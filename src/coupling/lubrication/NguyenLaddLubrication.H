@@ -73,7 +73,8 @@ class NguyenLadd
             const vector& L,
             const FixedList<bool, 3>& periodic,
             vectorField& F,
-            vectorField& T
+            vectorField& T,
+            const label nOwned
         ) const;
 
         //- Sphere-wall forces and torques, and their reaction on the walls
@@ -87,7 +88,8 @@ class NguyenLadd
             const List<wall>& walls,
             vectorField& F,
             vectorField& T,
-            List<vector>& wallForce
+            List<vector>& wallForce,
+            const label nOwned
         ) const;
 
 
@@ -131,8 +133,14 @@ public:
         const List<wall>& walls,
         vectorField& F,
         vectorField& T,
-        List<vector>& wallForce
+        List<vector>& wallForce,
+        const label nOwned
     ) const;
+
+    virtual scalar cutoff() const
+    {
+        return max(hcNormal_, hcTangential_);
+    }
 
     virtual void print(Ostream& os) const;
 };

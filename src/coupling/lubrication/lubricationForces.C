@@ -52,6 +52,7 @@ Foam::coupling::lubricationForces::meanWallForce() const
 void Foam::coupling::lubricationForces::add
 (
     const dem::particleCloud& cloud,
+    const label nOwned,
     vectorField& f,
     vectorField& torque
 )
@@ -60,7 +61,7 @@ void Foam::coupling::lubricationForces::add
     model_.addForces
     (
         cloud.x, cloud.radius, cloud.v, cloud.omega, L_, periodic_, walls_,
-        f, torque, wallStep_
+        f, torque, wallStep_, nOwned
     );
     forAll(wallSum_, wi)
     {

@@ -81,6 +81,7 @@ public:
             virtual void add
             (
                 const dem::particleCloud& cloud,
+                const label nOwned,
                 vectorField& f,
                 vectorField& torque
             );

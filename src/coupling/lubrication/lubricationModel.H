@@ -110,7 +110,10 @@ public:
     // Member Functions
 
         //- Add the lubrication forces and torques (N, N m) on the spheres
-        //  to F and T, and the forces on the walls to wallForce; SI units
+        //  to F and T, and the forces on the walls to wallForce; SI units.
+        //  The spheres from nOwned on are ghost copies of other processes'
+        //  (particles split): pairs of two ghosts and ghosts' walls are
+        //  left to their owners
         virtual void addForces
         (
             const vectorField& x,
@@ -122,8 +125,12 @@ public:
             const List<wall>& walls,
             vectorField& F,
             vectorField& T,
-            List<vector>& wallForce
+            List<vector>& wallForce,
+            const label nOwned
         ) const = 0;
+
+        //- The largest gap with a force (m)
+        virtual scalar cutoff() const = 0;
 
         //- Describe the model
         virtual void print(Ostream& os) const = 0;

@@ -5,14 +5,21 @@
 
 #include "slavedFluidInertia.H"
 #include "binaryState.H"
+#include "Map.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::coupling::slavedFluidInertia::attach(dem::particleCloud& c)
+{
+    scalars_ = c.carryScalars(2);
+    vectors_ = c.carryVectors(4);
+}
+
+
 void Foam::coupling::slavedFluidInertia::beforeParticles
 (
-    const labelUList& id,
-    const vectorField& v,
-    const vectorField& omega,
+    dem::particleCloud& c,
+    const label nOwn,
     const scalarField& volume,
     const scalarField& moment,
     const scalar rhoF,
@@ -22,78 +29,161 @@ void Foam::coupling::slavedFluidInertia::beforeParticles
     vectorField& torque,
     scalarField& addedMass,
     scalarField& addedInertia
-)
+) const
 {
-    const label n = id.size();
-    if (pendingP_.size() != n)
-    {
-        pendingP_.setSize(n, Zero);
-        pendingL_.setSize(n, Zero);
-    }
-    M_.setSize(n);
-    J_.setSize(n);
-    v0_.setSize(n);
-    omega0_.setSize(n);
-    addedMass.setSize(n);
-    addedInertia.setSize(n);
+    scalarField& Mc = carried(c, M);
+    scalarField& Jc = carried(c, J);
+    vectorField& v0c = carried(c, v0);
+    vectorField& omega0c = carried(c, omega0);
+    const vectorField& Pc = carried(c, P);
+    const vectorField& Lc = carried(c, L);
+    addedMass.setSize(nOwn);
+    addedInertia.setSize(nOwn);
 
     const scalar dx3 = dx*dx*dx;
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nOwn; ++i)
     {
-        const label k = id[i];
-        force[i] += pendingP_[k]/dt;
-        torque[i] += pendingL_[k]/dt;
+        force[i] += Pc[i]/dt;
+        torque[i] += Lc[i]/dt;
 
-        addedMass[i] = M_[k] = rhoF*volume[i]*dx3;
-        addedInertia[i] = J_[k] = 2.0/3.0*rhoF*moment[i]*dx3*dx*dx;
-        v0_[k] = v[i];
-        omega0_[k] = omega[i];
+        addedMass[i] = Mc[i] = rhoF*volume[i]*dx3;
+        addedInertia[i] = Jc[i] = 2.0/3.0*rhoF*moment[i]*dx3*dx*dx;
+        v0c[i] = c.v[i];
+        omega0c[i] = c.omega[i];
     }
 }
 
 
 void Foam::coupling::slavedFluidInertia::afterParticles
 (
-    const labelUList& id,
-    const vectorField& v,
-    const vectorField& omega
-)
+    dem::particleCloud& c,
+    const label nOwn
+) const
 {
-    forAll(id, i)
+    const scalarField& Mc = carried(c, M);
+    const scalarField& Jc = carried(c, J);
+    const vectorField& v0c = carried(c, v0);
+    const vectorField& omega0c = carried(c, omega0);
+    vectorField& Pc = carried(c, P);
+    vectorField& Lc = carried(c, L);
+    for (label i = 0; i < nOwn; ++i)
     {
-        const label k = id[i];
-        pendingP_[k] = M_[k]*(v[i] - v0_[k]);
-        pendingL_[k] = J_[k]*(omega[i] - omega0_[k]);
+        Pc[i] = Mc[i]*(c.v[i] - v0c[i]);
+        Lc[i] = Jc[i]*(c.omega[i] - omega0c[i]);
     }
 }
 
 
-Foam::vector Foam::coupling::slavedFluidInertia::outstanding() const
+Foam::vector Foam::coupling::slavedFluidInertia::outstanding
+(
+    const dem::particleCloud& c,
+    const label nOwn
+) const
 {
-    vector P(Zero);
-    for (const vector& p : pendingP_)
+    if (scalars_ < 0)
     {
-        P += p;
+        return Zero;
     }
-    return P;
+    // (summed in id order, as a whole cloud's: the same bits whatever the
+    // DEM's order)
+    const vectorField& Pc = carried(c, P);
+    vectorField byId(nOwn, Zero);
+    Map<label> index(2*nOwn);
+    for (label i = 0; i < nOwn; ++i)
+    {
+        index.insert(c.id[i], i);
+    }
+    label k = 0;
+    for (const label id : index.sortedToc())
+    {
+        byId[k++] = Pc[index[id]];
+    }
+    vector sum(Zero);
+    for (const vector& p : byId)
+    {
+        sum += p;
+    }
+    return sum;
 }
 
 
-void Foam::coupling::slavedFluidInertia::write(Ostream& os) const
+void Foam::coupling::slavedFluidInertia::write
+(
+    Ostream& os,
+    const dem::particleCloud& c,
+    const label nOwn,
+    const bool whole
+) const
 {
-    os.writeEntry("nParticles", pendingP_.size());
-    binaryState::writeBlock(os, "pendingMomentum", pendingP_.cdata(), pendingP_.size());
-    binaryState::writeBlock(os, "pendingAngularMomentum", pendingL_.cdata(), pendingL_.size());
+    vectorField P0(nOwn, Zero), L0(nOwn, Zero);
+    labelList ids(identity(nOwn));
+    if (scalars_ >= 0)
+    {
+        const vectorField& Pc = carried(c, P);
+        const vectorField& Lc = carried(c, L);
+        for (label i = 0; i < nOwn; ++i)
+        {
+            // A whole cloud by id, a part in its order with the ids
+            const label k = whole ? c.id[i] : i;
+            P0[k] = Pc[i];
+            L0[k] = Lc[i];
+            ids[k] = c.id[i];
+        }
+    }
+    os.writeEntry("nParticles", nOwn);
+    if (!whole)
+    {
+        binaryState::writeBlock(os, "ids", ids.cdata(), nOwn);
+    }
+    binaryState::writeBlock(os, "pendingMomentum", P0.cdata(), nOwn);
+    binaryState::writeBlock(os, "pendingAngularMomentum", L0.cdata(), nOwn);
 }
 
 
-void Foam::coupling::slavedFluidInertia::read(Istream& is)
+void Foam::coupling::slavedFluidInertia::read
+(
+    Istream& is,
+    dem::particleCloud& c,
+    const label nOwn
+) const
 {
     const label n = binaryState::readEntry<label>(is, "nParticles");
-    pendingP_.setSize(n);
-    pendingL_.setSize(n);
-    binaryState::readBlock(is, "pendingMomentum", pendingP_.data(), n);
-    binaryState::readBlock(is, "pendingAngularMomentum", pendingL_.data(), n);
+    labelList ids(identity(n));
+    token t(is);
+    is.putBack(t);
+    if (t.isWord() && t.wordToken() == "ids")
+    {
+        binaryState::readBlock(is, "ids", ids.data(), n);
+    }
+    vectorField P0(n), L0(n);
+    binaryState::readBlock(is, "pendingMomentum", P0.data(), n);
+    binaryState::readBlock(is, "pendingAngularMomentum", L0.data(), n);
+    if (scalars_ < 0 || n == 0)
+    {
+        return;
+    }
+
+    // Each own particle's values, found by its id
+    Map<label> index(2*n);
+    forAll(ids, k)
+    {
+        index.insert(ids[k], k);
+    }
+    vectorField& Pc = carried(c, P);
+    vectorField& Lc = carried(c, L);
+    for (label i = 0; i < nOwn; ++i)
+    {
+        const auto iter = index.cfind(c.id[i]);
+        if (!iter.found())
+        {
+            FatalIOErrorInFunction(is)
+                << "The slaved fluid's state has no particle " << c.id[i]
+                << " (it holds " << n << "): it is not of these particles"
+                << exit(FatalIOError);
+        }
+        Pc[i] = P0[*iter];
+        Lc[i] = L0[*iter];
+    }
 }
 
 

@@ -32,6 +32,12 @@ Description
     slaves to it either way); only the lag is removed. Momentum is exactly
     conserved: fluid + particles + outstanding() is constant.
 
+    The values of each particle (the outstanding momenta, the added
+    inertia and the velocities at the step's start) are carried in the
+    particle cloud (particleCloud::carriedScalars, carriedVectors), so
+    that they stay with the particle when the DEM reorders its particles
+    or, split between processes, sends it to another.
+
 SourceFiles
     slavedFluidInertia.C
 
@@ -43,6 +49,7 @@ SourceFiles
 #include "vectorField.H"
 #include "scalarField.H"
 #include "labelList.H"
+#include "particleCloud.H"
 #include "Istream.H"
 #include "Ostream.H"
 
@@ -57,39 +64,60 @@ namespace coupling
 
 class slavedFluidInertia
 {
-    // Private Data, by particle id
+    // Private Data
 
-        //- Momentum and angular momentum given to the slaved fluid in the
-        //  last step, returned with the next step's force and torque
-        vectorField pendingP_;
-        vectorField pendingL_;
+        //- Where the cloud carries this model's values (-1: not attached):
+        //  the added mass and moment of inertia of this step (scalars
+        //  M, J); the velocities at its start, and the momentum and
+        //  angular momentum given to the slaved fluid in the last step,
+        //  returned with the next step's force and torque (vectors v0,
+        //  omega0, P, L)
+        label scalars_;
+        label vectors_;
 
-        //- The added mass and moment of inertia of this step, and the
-        //  velocities at its start
-        scalarField M_, J_;
-        vectorField v0_, omega0_;
+        enum scalarSlot { M, J };
+        enum vectorSlot { v0, omega0, P, L };
+
+        scalarField& carried(dem::particleCloud& c, const scalarSlot s) const
+        {
+            return c.carriedScalars[scalars_ + s];
+        }
+        vectorField& carried(dem::particleCloud& c, const vectorSlot s) const
+        {
+            return c.carriedVectors[vectors_ + s];
+        }
+        const vectorField& carried
+        (
+            const dem::particleCloud& c,
+            const vectorSlot s
+        ) const
+        {
+            return c.carriedVectors[vectors_ + s];
+        }
 
 
 public:
 
     // Constructors
 
-        slavedFluidInertia() = default;
+        slavedFluidInertia() : scalars_(-1), vectors_(-1) {}
 
 
     // Member Functions
 
-        //- Before the DEM sub-steps of a lattice step of dt: the slaved
-        //  fluid of each particle (in the order of ids: volume sum share B
-        //  in cells, moment sum share B r^2 in cells^3, as the imprint
-        //  gives them), fluid density rhoF and cell size dx. Adds last
-        //  step's outstanding momenta to force and torque (N, N m) and
-        //  gives the added mass and moment of inertia of each particle
+        //- Keep this model's values with the particles of the cloud
+        void attach(dem::particleCloud& c);
+
+        //- Before the DEM sub-steps of a lattice step of dt, for the first
+        //  nOwn particles of the cloud: the slaved fluid of each (volume
+        //  sum share B in cells, moment sum share B r^2 in cells^3, as the
+        //  imprint gives them), fluid density rhoF and cell size dx. Adds
+        //  last step's outstanding momenta to force and torque (N, N m)
+        //  and gives the added mass and moment of inertia of each
         void beforeParticles
         (
-            const labelUList& id,
-            const vectorField& v,
-            const vectorField& omega,
+            dem::particleCloud& c,
+            const label nOwn,
             const scalarField& volume,
             const scalarField& moment,
             const scalar rhoF,
@@ -99,23 +127,30 @@ public:
             vectorField& torque,
             scalarField& addedMass,
             scalarField& addedInertia
-        );
+        ) const;
 
         //- After the DEM sub-steps: what the slaved fluid took, from the
-        //  particles' new velocities (any order, by id)
-        void afterParticles
+        //  new velocities of the first nOwn particles
+        void afterParticles(dem::particleCloud& c, const label nOwn) const;
+
+        //- Momentum given to the slaved fluid by the first nOwn
+        //  particles, not yet returned (kg m/s)
+        vector outstanding(const dem::particleCloud& c, const label nOwn)
+            const;
+
+        //- Exact binary state of the first nOwn particles (restarts repeat
+        //  the run bit for bit): by id for a cloud of every particle
+        //  (ids 0 .. n-1), with the ids otherwise (a process's part)
+        void write
         (
-            const labelUList& id,
-            const vectorField& v,
-            const vectorField& omega
-        );
+            Ostream& os,
+            const dem::particleCloud& c,
+            const label nOwn,
+            const bool whole
+        ) const;
 
-        //- Momentum given to the slaved fluid, not yet returned (kg m/s)
-        vector outstanding() const;
-
-        //- Exact binary state (restarts repeat the run bit for bit)
-        void write(Ostream& os) const;
-        void read(Istream& is);
+        //- Read what write wrote into the first nOwn particles, by id
+        void read(Istream& is, dem::particleCloud& c, const label nOwn) const;
 };
 
 

@@ -88,11 +88,11 @@ Foam::demParticles::demParticles
     Info<< "Particles (DEM) from " << dict_.objectPath() << nl;
 
     // How a parallel run holds the particles (checked in serial runs too:
-    // the case's input, whatever the run). A coupling to the fluid needs
-    // every particle on every process
+    // the case's input, whatever the run). A coupled case holds them all
+    // unless asked to split them
     word how;
+    bool coupled = false;
     {
-        bool coupled = false;
         const dictionary* modules =
             runTime.controlDict().findDict("modules");
         if (modules)
@@ -121,16 +121,6 @@ Foam::demParticles::demParticles
                 " (every process steps all particles)"
             );
         }
-        if (how == "split" && coupled)
-        {
-            inputChecks::fatal
-            (
-                dict_, "decomposition",
-                "decomposition split with a coupling to the fluid: the"
-                " coupling needs every particle on every process. Use"
-                " decomposition replicated (the default of a coupled case)"
-            );
-        }
     }
     if (Pstream::parRun())
     {
@@ -140,6 +130,20 @@ Foam::demParticles::demParticles
             solver_.decompose(boxDecomposition::read(runTime));
             Info<< "    parallel run: the particles are split between the"
                 << " processes with the box (decomposition split)" << nl;
+            if (coupled)
+            {
+                // Ghosts for the coupling too: the spheres that reach this
+                // block's cells, and lubrication's pairs (it checks)
+                solver_.setGhostMargin
+                (
+                    inputChecks::getScalarOrDefault
+                    (
+                        dict_, "ghostMargin", 0.25, 0, 10, false,
+                        "Ghosts kept this much further (in Dmax) for the"
+                        " coupling"
+                    )
+                );
+            }
         }
         else
         {

@@ -99,6 +99,9 @@ Usage
         watchdog       | maxOverlap, maxSpeed, snapshotInterval | no |
         writeVTK       | VTK poly data at write times       | no  | yes
     decomposition  | parallel runs: split or replicated | no  | split, replicated when coupled
+    ghostMargin    | split and coupled: ghosts kept this much (in Dmax)
+                     beyond the contacts' cut-off, for the coupling's
+                     imprint and lubrication    | no  | 0.25
     \endtable
 
     In a parallel run (mpirun -np N lbmDemFoam -parallel) the particles
@@ -107,8 +110,10 @@ Usage
     each process steps its own particles, with ghost copies of its
     neighbours'), or every process holds and steps all of them
     (decomposition replicated). A case with a coupling to the fluid is
-    replicated: the coupling's imprint and force sums need every particle
-    on every process (split is refused there). A split run writes each
+    replicated unless it asks for split: then each process imprints its
+    own spheres and its ghosts on its block of the lattice, and the
+    ghosts' forces are summed to their owners (lbmDemCoupling). A split
+    run writes each
     process's own particles into processor<N>/<time>/particles/, with the
     file split (where its ghosts go), and restarts from them bitwise; it
     also continues a whole state (a serial run's, decomposed by
@@ -235,6 +240,14 @@ public:
 
             //- Whether the particles are split between the processes
             bool split() const { return split_; }
+
+            //- Split: the ghosts as their owners are at the end of the
+            //  step (for a coupling's imprint of them)
+            void updateGhosts() { solver_.updateGhosts(); }
+
+            //- The particles, for a module to carry values with them
+            //  (particleCloud::carryScalars) and set its own there
+            dem::particleCloud& carrierCloud() { return solver_.cloud(); }
 
             //- External force and torque per particle (N, N m), applied
             //  at every step and held over sub-steps until changed

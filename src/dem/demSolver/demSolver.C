@@ -255,7 +255,7 @@ void Foam::dem::demSolver::makeList()
         reduce(Dmax, maxOp<scalar>());
     }
     list_.reset(new neighbourList(skinD_*Dmax, sortInterval_));
-    ghostCut_ = max(ghostCut_, (1 + skinD_)*Dmax);
+    ghostCut_ = max(ghostCut_, (1 + skinD_ + ghostMarginD_)*Dmax);
     list_->setSizes(cloud_.size(), domain_->walls().size());
 }
 
@@ -466,6 +466,7 @@ Foam::dem::demSolver::demSolver
     splitRead_(false),
     exchange_(),
     ghostCut_(0),
+    ghostMarginD_(0),
     snapshot_()
 {
     forAll(domain_->walls(), wi)
@@ -692,7 +693,7 @@ void Foam::dem::demSolver::finishStep(contactData& s, const scalar dt)
     // (with extra forces the second kick follows them)
     if (extra_)
     {
-        extra_->add(cloud_, cloud_.f, cloud_.torque);
+        extra_->add(cloud_, nOwned(), cloud_.f, cloud_.torque);
         if (dt > 0)
         {
             kick(0, nOwned(), 0.5*dt);
@@ -1042,6 +1043,8 @@ void Foam::dem::demSolver::gather(particleCloud& all) const
     const label nOwn = nOwned();
     particleCloud own(cloud_);
     own.reorder(identity(nOwn));
+    own.carriedScalars.clear();     // (other modules' values stay theirs)
+    own.carriedVectors.clear();
     List<particleCloud> parts(Pstream::nProcs());
     parts[Pstream::myProcNo()] = own;
     if (exchange_)

@@ -136,6 +136,10 @@ class demSolver
         //- The ghosts' cut-off: 2 rMax + skin at least (m)
         scalar ghostCut_;
 
+        //- Ghosts kept this much further (in Dmax) for another module's
+        //  forces (a coupling's imprint and lubrication)
+        scalar ghostMarginD_;
+
         //- What a snapshot keeps (the watchdog's last good state)
         struct state
         {
@@ -238,6 +242,25 @@ public:
             //  none); the object must outlive its use
             void setExtraForces(extraForces* extra) { extra_ = extra; }
 
+            //- Decomposed: the ghosts' positions and velocities from their
+            //  owners as they are now (collective). A step leaves them
+            //  with the velocities of its force evaluation, half a kick
+            //  before the owners' end of step
+            void updateGhosts()
+            {
+                if (exchange_)
+                {
+                    exchange_->updateGhosts(cloud_);
+                }
+            }
+
+            //- Keep ghosts margin*Dmax beyond the contacts' cut-off
+            //  (before initialise)
+            void setGhostMargin(const scalar margin)
+            {
+                ghostMarginD_ = margin;
+            }
+
             //- A position became non-finite in the last step (which
             //  stopped there: no neighbour search from it)
             bool nonFinite() const { return nonFinite_; }
@@ -308,6 +331,15 @@ public:
 
             //- Whether the particles are split between processes
             bool decomposed() const { return exchange_.valid(); }
+
+            //- The split (decomposed only)
+            const particleExchange& exchange() const { return *exchange_; }
+
+            //- Ghosts are kept within this distance of the block (m)
+            scalar ghostCut() const { return ghostCut_; }
+
+            //- The neighbour list's skin (m)
+            scalar skin() const { return list_->skin(); }
 
             //- The particles of this process: the first nOwned() of the
             //  cloud (all of them unless decomposed; the rest are ghost

@@ -38,10 +38,14 @@ public:
     virtual ~extraForces() = default;
 
     //- Add forces (N) and torques (N m) on the particles of cloud, in its
-    //  current order, to f and torque
+    //  current order, to f and torque. The first nOwned are this
+    //  process's own, the rest ghost copies (particles split between
+    //  processes): what acts on a ghost is its owner's to add, and sums
+    //  such as a wall's force take the own particles only
     virtual void add
     (
         const particleCloud& cloud,
+        const label nOwned,
         vectorField& f,
         vectorField& torque
     ) = 0;

@@ -5,6 +5,8 @@
 
 #include "particleCloud.H"
 #include "mathematicalConstants.H"
+#include "error.H"
+#include <type_traits>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -43,6 +45,30 @@ void Foam::dem::particleCloud::setSize(const label n)
     torque.setSize(n, Zero);
     fExt.setSize(n, Zero);
     torqueExt.setSize(n, Zero);
+    for (scalarField& a : carriedScalars)
+    {
+        a.setSize(n, 0);
+    }
+    for (vectorField& a : carriedVectors)
+    {
+        a.setSize(n, Zero);
+    }
+}
+
+
+Foam::label Foam::dem::particleCloud::carryScalars(const label n)
+{
+    const label first = carriedScalars.size();
+    carriedScalars.setSize(first + n, scalarField(size(), 0));
+    return first;
+}
+
+
+Foam::label Foam::dem::particleCloud::carryVectors(const label n)
+{
+    const label first = carriedVectors.size();
+    carriedVectors.setSize(first + n, vectorField(size(), Zero));
+    return first;
 }
 
 
@@ -62,48 +88,42 @@ void Foam::dem::particleCloud::setMasses(const scalar rho)
 
 void Foam::dem::particleCloud::reorder(const labelUList& order)
 {
-    reorderList(id, order);
-    reorderList(radius, order);
-    reorderList(mass, order);
-    reorderList(invMass, order);
-    reorderList(invInertia, order);
-    reorderList(invMassKick, order);
-    reorderList(invInertiaKick, order);
-    reorderList(x, order);
-    reorderList(v, order);
-    reorderList(omega, order);
-    reorderList(f, order);
-    reorderList(torque, order);
-    reorderList(fExt, order);
-    reorderList(torqueExt, order);
+    forEachArray([&](auto& a) { reorderList(a, order); });
 }
 
 
 void Foam::dem::particleCloud::append(const particleCloud& other)
 {
-    auto add = [](auto& a, const auto& b)
+    // The same arrays in the same order on both (forEachArray)
+    if
+    (
+        carriedScalars.size() != other.carriedScalars.size()
+     || carriedVectors.size() != other.carriedVectors.size()
+    )
     {
-        const label n0 = a.size();
-        a.setSize(n0 + b.size());
-        forAll(b, k)
+        FatalErrorInFunction
+            << "Appending particles that carry other values"
+            << abort(FatalError);
+    }
+    List<const void*> theirs;
+    other.forEachArray([&](const auto& b) { theirs.append(&b); });
+    label k = 0;
+    forEachArray
+    (
+        [&](auto& a)
         {
-            a[n0 + k] = b[k];
+            const auto& b = *static_cast<const std::decay_t<decltype(a)>*>
+            (
+                theirs[k++]
+            );
+            const label n0 = a.size();
+            a.setSize(n0 + b.size());
+            forAll(b, q)
+            {
+                a[n0 + q] = b[q];
+            }
         }
-    };
-    add(id, other.id);
-    add(radius, other.radius);
-    add(mass, other.mass);
-    add(invMass, other.invMass);
-    add(invInertia, other.invInertia);
-    add(invMassKick, other.invMassKick);
-    add(invInertiaKick, other.invInertiaKick);
-    add(x, other.x);
-    add(v, other.v);
-    add(omega, other.omega);
-    add(f, other.f);
-    add(torque, other.torque);
-    add(fExt, other.fExt);
-    add(torqueExt, other.torqueExt);
+    );
 }
 
 

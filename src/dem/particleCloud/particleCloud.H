@@ -78,6 +78,12 @@ public:
         vectorField fExt;
         vectorField torqueExt;
 
+        //- Values another module keeps with each particle (a coupling's
+        //  slaved fluid): resized, reordered and sent between processes
+        //  with the particle, not written with its state
+        List<scalarField> carriedScalars;
+        List<vectorField> carriedVectors;
+
 
     // Constructors
 
@@ -87,6 +93,12 @@ public:
     // Member Functions
 
         label size() const { return radius.size(); }
+
+        //- Carry n more scalars (vectors) with each particle, zero until
+        //  set; returns the index of the first in carriedScalars
+        //  (carriedVectors)
+        label carryScalars(const label n);
+        label carryVectors(const label n);
 
         //- Resize every array (new entries zero)
         void setSize(const label n);
@@ -109,6 +121,8 @@ public:
             act(id); act(radius); act(mass); act(invMass); act(invInertia);
             act(invMassKick); act(invInertiaKick); act(x); act(v);
             act(omega); act(f); act(torque); act(fExt); act(torqueExt);
+            for (scalarField& a : carriedScalars) { act(a); }
+            for (vectorField& a : carriedVectors) { act(a); }
         }
         template<class Action>
         void forEachArray(Action act) const

@@ -187,6 +187,14 @@ public:
         //  velocities from their owners (collective)
         void updateGhosts(particleCloud& cloud) const;
 
+        //- The reverse of updateGhosts (collective): add each ghost's
+        //  values (a coupling's force summed over this block's cells) to
+        //  its owner's. values holds one per particle of the cloud, own
+        //  then ghosts; the owners add what they receive in rank order,
+        //  so every run sums in the same order
+        template<class Type>
+        void addToOwners(UList<Type>& values) const;
+
         // Restart state: which ghosts go where (the own particles are the
         // particle state's), so that a restart rebuilds the same ghosts in
         // the same order and reads the neighbour list as written
@@ -204,6 +212,12 @@ public:
 
 } // End namespace dem
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "particleExchangeTemplates.C"
+#endif
 
 #endif
 

@@ -5,6 +5,7 @@
 
 #include "hydrodynamicForces.H"
 #include "lbmDemCoupling.H"
+#include "SubField.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -107,15 +108,29 @@ bool Foam::functionObjects::hydrodynamicForces::execute()
 void Foam::functionObjects::hydrodynamicForces::measure()
 {
     const lbmDemCoupling& c = module();
-    force_ = sum(c.hydrodynamicForce());
-    torque_ = sum(c.hydrodynamicTorque());
     U_ = superficialVelocity(c);
 
+    // The own particles (split: then summed over the processes)
     const dem::particleCloud& cloud = c.particles().cloud();
-    const label n = max(cloud.size(), label(1));
-    v_ = sum(cloud.v)/n;
-    omega_ = sum(cloud.omega)/n;
-    x_ = sum(cloud.x)/n;
+    const label nOwn = c.particles().solver().nOwned();
+    force_ = sum(SubField<vector>(c.hydrodynamicForce(), c.nForced()));
+    torque_ = sum(SubField<vector>(c.hydrodynamicTorque(), c.nForced()));
+    v_ = sum(SubField<vector>(cloud.v, nOwn));
+    omega_ = sum(SubField<vector>(cloud.omega, nOwn));
+    x_ = sum(SubField<vector>(cloud.x, nOwn));
+    label n = nOwn;
+    if (c.particles().split())
+    {
+        for (vector* s : {&force_, &torque_, &v_, &omega_, &x_})
+        {
+            reduce(*s, sumOp<vector>());
+        }
+        reduce(n, sumOp<label>());
+    }
+    n = max(n, label(1));
+    v_ /= n;
+    omega_ /= n;
+    x_ /= n;
 }
 
 

@@ -81,11 +81,16 @@ bool Foam::functionObjects::momentumBalance::write()
     reduce(fluid_, sumOp<vector>());
     fluid_ *= dV;
 
+    // (split: the own particles, summed over the processes)
     const dem::particleCloud& cloud = c.particles().cloud();
     particles_ = Zero;
-    forAll(cloud.v, i)
+    for (label i = 0; i < c.particles().solver().nOwned(); ++i)
     {
         particles_ += cloud.mass[i]*cloud.v[i];
+    }
+    if (c.particles().split())
+    {
+        reduce(particles_, sumOp<vector>());
     }
 
     OFstream& os = file();
