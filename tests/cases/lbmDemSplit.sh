@@ -12,7 +12,8 @@
 # step; the hydrodynamic force and the momentum balance (function objects
 # summed over the processes) < 1e-8 of their largest. The same with
 # lubrication on 2 processes.
-# A split coupled run restarts from its processor directories bitwise.
+# A split coupled run restarts from its processor directories bitwise; its
+# state joins into a serial one and a serial one splits (decomposeState).
 # Refused before step 1: particleMotion fixed with split particles, and
 # ghosts too close for lubrication's pairs (ghostMargin 0).
 #------------------------------------------------------------------------------
@@ -101,6 +102,31 @@ do
     done
 done
 note "ok: restarted split run's fluid, particle, contact, split and coupling states at $final bitwise equal to the uninterrupted one"
+
+# Through decomposeState: the split run's half-way time joined (particles
+# and the coupling's slaved fluid) and continued serially, and the serial
+# run's half-way time continued split, end with the serial run's particles
+# to round-off
+caseFrom s211 sr $mid
+setEntry sr/system/controlDict startFrom latestTime
+decomposeState -case sr -reconstruct > sr/log.reconstruct 2>&1 \
+    || fail "decomposeState -reconstruct failed: $(tail -5 sr/log.reconstruct)"
+checkGrep sr/log.reconstruct "coupling.*: the processors' coupling joined" "the coupling's states joined"
+rm -rf sr/processor*
+runCase sr || fail "the joined state did not continue serially: $(tail -5 sr/log.lbmDemFoam)"
+read dx dv < <(trackDiff ser/postProcessing/track/0/track.dat sr/postProcessing/track/$mid/track.dat $nP $D)
+checkLess "$dx" 1e-10 "split state joined and continued serially: particle positions"
+checkLess "$dv" 1e-9 "split state joined and continued serially: particle velocities"
+
+caseFrom s211 sd
+cp -r ser/$mid sd/
+setEntry sd/system/controlDict startFrom latestTime
+decomposeState -case sd > sd/log.decomposeState 2>&1 \
+    || fail "decomposeState failed: $(tail -5 sd/log.decomposeState)"
+runParallel sd 2 || fail "the decomposed serial state did not continue split: $(tail -5 sd/log.lbmDemFoam)"
+read dx dv < <(trackDiff ser/postProcessing/track/0/track.dat sd/postProcessing/track/$mid/track.dat $nP $D)
+checkLess "$dx" 1e-10 "serial state continued split: particle positions"
+checkLess "$dv" 1e-9 "serial state continued split: particle velocities"
 
 # Refusals before step 1, naming the file and a setting that works
 caseFrom s211 fx

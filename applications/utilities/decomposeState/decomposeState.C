@@ -63,6 +63,7 @@ Usage
 #include "kernelTypes.H"
 #include "lbmStateHeader.H"
 #include "demSolver.H"
+#include "lbmDemCoupling.H"
 #include "PtrList.H"
 #include "UPtrList.H"
 #include <cstring>
@@ -590,6 +591,42 @@ int main(int argc, char *argv[])
                     writeFluid(procDir(r)/timeName/f, b, runTime, timeName);
                 }
             }
+        }
+        else if
+        (
+            reconstruct
+         && headerClass(src0/f, runTime) == "couplingState"
+         && !sameBytes(procDir(0)/timeName/f, procDir(1)/timeName/f)
+        )
+        {
+            // A coupling of particles split between the processes: each
+            // holds its own particles' slaved fluid, joined here
+            PtrList<IFstream> states(nProcs);
+            UPtrList<Istream> st(nProcs);
+            forAll(states, r)
+            {
+                const fileName path(procDir(r)/timeName/f);
+                states.set(r, new IFstream(path, IOstream::BINARY));
+                IOobject io(f.name(), timeName, f.path(), runTime);
+                if (!states[r].good() || !io.readHeader(states[r]))
+                {
+                    FatalErrorInFunction
+                        << "Cannot read " << path << exit(FatalError);
+                }
+                st.set(r, &states[r]);
+            }
+            mkDir((root/timeName/f).path());
+            OFstream os(root/timeName/f, IOstream::BINARY);
+            IOobject(f.name(), timeName, f.path(), runTime)
+                .writeHeader(os, word("couplingState"));
+            lbmDemCoupling::joinStates(st, os);
+            if (!os.good())
+            {
+                FatalErrorInFunction
+                    << "Cannot write " << root/timeName/f << exit(FatalError);
+            }
+            Info<< "    " << f.path() << ": the processors' coupling joined"
+                << nl;
         }
         else if (reconstruct)
         {

@@ -1030,6 +1030,35 @@ bool Foam::lbmDemCoupling::writeState() const
 }
 
 
+void Foam::lbmDemCoupling::joinStates
+(
+    const UPtrList<Istream>& parts,
+    Ostream& os
+)
+{
+    coupling::slavedFluidInertia::join(parts, os);
+
+    // A parallel run keeps no cover (solidFractionInterval 1): its entries
+    // as writeState gives them
+    label age = 1;
+    forAll(parts, r)
+    {
+        Istream& is = const_cast<Istream&>(parts[r]);
+        age = binaryState::readEntry<label>(is, "coverSteps");
+        if (binaryState::readEntry<label>(is, "coverParticles") != 0)
+        {
+            FatalIOErrorInFunction(is)
+                << "A kept cover of the spheres in a parallel run's state"
+                << exit(FatalIOError);
+        }
+    }
+    os.writeEntry("coverSteps", age);
+    os.writeEntry("coverParticles", label(0));
+    binaryState::writeBlock(os, "coverIds", labelList::null().cdata(), 0);
+    binaryState::writeBlock(os, "coverCentres", vectorField::null().cdata(), 0);
+}
+
+
 Foam::tmp<Foam::scalarField> Foam::lbmDemCoupling::solidFraction() const
 {
     tmp<scalarField> tgamma(new scalarField);

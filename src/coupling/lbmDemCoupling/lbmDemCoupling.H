@@ -346,6 +346,15 @@ public:
                 coverAge_ = solidFractionInterval_;
             }
 
+            //- Join the states of a run with the particles split between
+            //  processes (each after its header) into one whole state
+            //  (decomposeState -reconstruct)
+            static void joinStates
+            (
+                const UPtrList<Istream>& parts,
+                Ostream& os
+            );
+
             //- Momentum given to the slaved fluid and not yet returned
             //  (kg m/s), of all particles: fluid + particles + this is
             //  conserved

@@ -187,4 +187,51 @@ void Foam::coupling::slavedFluidInertia::read
 }
 
 
+void Foam::coupling::slavedFluidInertia::join
+(
+    const UPtrList<Istream>& parts,
+    Ostream& os
+)
+{
+    // Each part's ids and values, then all in id order (0 .. n-1 once)
+    List<labelList> ids(parts.size());
+    List<vectorField> P(parts.size()), L(parts.size());
+    label n = 0;
+    forAll(parts, r)
+    {
+        Istream& is = const_cast<Istream&>(parts[r]);
+        const label m = binaryState::readEntry<label>(is, "nParticles");
+        ids[r].setSize(m);
+        P[r].setSize(m);
+        L[r].setSize(m);
+        binaryState::readBlock(is, "ids", ids[r].data(), m);
+        binaryState::readBlock(is, "pendingMomentum", P[r].data(), m);
+        binaryState::readBlock(is, "pendingAngularMomentum", L[r].data(), m);
+        n += m;
+    }
+    vectorField Pall(n, Zero), Lall(n, Zero);
+    boolList seen(n, false);
+    forAll(parts, r)
+    {
+        forAll(ids[r], k)
+        {
+            const label id = ids[r][k];
+            if (id < 0 || id >= n || seen[id])
+            {
+                FatalIOErrorInFunction(const_cast<Istream&>(parts[r]))
+                    << "Particle id " << id << " is not one of 0 .. "
+                    << n - 1 << " once: the processes' slaved-fluid states"
+                    << " do not belong together" << exit(FatalIOError);
+            }
+            seen[id] = true;
+            Pall[id] = P[r][k];
+            Lall[id] = L[r][k];
+        }
+    }
+    os.writeEntry("nParticles", n);
+    binaryState::writeBlock(os, "pendingMomentum", Pall.cdata(), n);
+    binaryState::writeBlock(os, "pendingAngularMomentum", Lall.cdata(), n);
+}
+
+
 // ************************************************************************* //

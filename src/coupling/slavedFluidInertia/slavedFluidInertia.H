@@ -52,6 +52,7 @@ SourceFiles
 #include "particleCloud.H"
 #include "Istream.H"
 #include "Ostream.H"
+#include "UPtrList.H"
 
 namespace Foam
 {
@@ -151,6 +152,10 @@ public:
 
         //- Read what write wrote into the first nOwn particles, by id
         void read(Istream& is, dem::particleCloud& c, const label nOwn) const;
+
+        //- Join the processes' parts (written with their ids) into what
+        //  write writes for a whole cloud
+        static void join(const UPtrList<Istream>& parts, Ostream& os);
 };
 
 
