@@ -14,6 +14,8 @@
 # lubrication on 2 processes.
 # A split coupled run restarts from its processor directories bitwise; its
 # state joins into a serial one and a serial one splits (decomposeState).
+# The watchdog stops a split run with every process's last good state,
+# from which the rerun with the fix continues.
 # Refused before step 1: particleMotion fixed with split particles, and
 # ghosts too close for lubrication's pairs (ghostMargin 0).
 #------------------------------------------------------------------------------
@@ -127,6 +129,37 @@ runParallel sd 2 || fail "the decomposed serial state did not continue split: $(
 read dx dv < <(trackDiff ser/postProcessing/track/0/track.dat sd/postProcessing/track/$mid/track.dat $nP $D)
 checkLess "$dx" 1e-10 "serial state continued split: particle positions"
 checkLess "$dv" 1e-9 "serial state continued split: particle velocities"
+
+# The watchdog with split particles (lbmDemWatchdog's case on 2
+# processes): the lagged dense shear cell is stopped, every process writes
+# its last good state, and the rerun with the fix continues from it past
+# the step that failed
+copyCase lbmDem/shearCell wd
+rm -rf wd/0
+setEntry wd/system/shearCellDict phi 0.58
+setEntry wd/system/shearCellDict endStrain 0.15
+setEntry wd/system/shearCellDict averageFrom 0
+addEntry wd/system/shearCellDict writeVTK no
+addEntry wd/system/shearCellDict stabilityCheck off
+echo 'watchdog { snapshotInterval 50; }' >> wd/constant/fluidProperties
+echo 'slavedFluid lagged;' >> wd/constant/couplingProperties
+shearCellSetup -case wd > wd/log.shearCellSetup 2>&1 || fail "shearCellSetup failed"
+createParticles -case wd > wd/log.createParticles 2>&1 || fail "createParticles failed"
+decompose wd "(2 1 1)"
+addEntry wd/constant/particlesProperties decomposition split
+if runParallel wd 2
+then
+    fail "the lagged dense split run was not stopped"
+fi
+step=$(sed -n 's/.* at step \([0-9]*\) (t = .*/\1/p' wd/log.lbmDemFoam | head -1)
+[ -n "$step" ] || fail "the watchdog's step is not named: $(grep -A4 FATAL wd/log.lbmDemFoam | head -8)"
+checkGrep wd/log.lbmDemFoam "is written to .*processor1/" "every process wrote its last good state"
+sed -i 's/^slavedFluid lagged;$/slavedFluid implicit;/' wd/constant/couplingProperties
+mv wd/log.lbmDemFoam wd/log.first
+runParallel wd 2 || fail "the split rerun with the fix failed: $(grep -A4 FATAL wd/log.lbmDemFoam | head -8)"
+last=$(foamDictionary "wd/processor0/$(ls wd/processor0 | sort -g | tail -1)/uniform/time" -entry index -value)
+[ "$last" -gt "$step" ] || fail "the split rerun stopped at step $last, before $step"
+note "ok: split watchdog stop at step $step; the rerun with the fix continued to step $last"
 
 # Refusals before step 1, naming the file and a setting that works
 caseFrom s211 fx

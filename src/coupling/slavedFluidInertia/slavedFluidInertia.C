@@ -115,19 +115,18 @@ void Foam::coupling::slavedFluidInertia::write
     const bool whole
 ) const
 {
+    // A whole cloud by id, a part in its order with the ids (zero
+    // momenta while not attached: the slaved fluid lagged)
     vectorField P0(nOwn, Zero), L0(nOwn, Zero);
-    labelList ids(identity(nOwn));
-    if (scalars_ >= 0)
+    labelList ids(nOwn);
+    for (label i = 0; i < nOwn; ++i)
     {
-        const vectorField& Pc = carried(c, P);
-        const vectorField& Lc = carried(c, L);
-        for (label i = 0; i < nOwn; ++i)
+        const label k = whole ? c.id[i] : i;
+        ids[k] = c.id[i];
+        if (scalars_ >= 0)
         {
-            // A whole cloud by id, a part in its order with the ids
-            const label k = whole ? c.id[i] : i;
-            P0[k] = Pc[i];
-            L0[k] = Lc[i];
-            ids[k] = c.id[i];
+            P0[k] = carried(c, P)[i];
+            L0[k] = carried(c, L)[i];
         }
     }
     os.writeEntry("nParticles", nOwn);
