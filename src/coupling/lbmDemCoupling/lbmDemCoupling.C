@@ -862,11 +862,10 @@ void Foam::lbmDemCoupling::sumOverBlocks
         // The ghosts' parts to their owners; a ghost keeps no sum
         const dem::particleExchange& ex = particles_.solver().exchange();
         const label nOwn = ex.nOwned();
+        ex.addToOwners(sums, nv);
         for (label v = 0; v < nv; ++v)
         {
-            SubList<Type> values(sums, n, v*n);
-            ex.addToOwners(values);
-            SubList<Type>(values, n - nOwn, nOwn) = Zero;
+            SubList<Type>(sums, n - nOwn, v*n + nOwn) = Zero;
         }
         return;
     }

@@ -189,11 +189,13 @@ public:
 
         //- The reverse of updateGhosts (collective): add each ghost's
         //  values (a coupling's force summed over this block's cells) to
-        //  its owner's. values holds one per particle of the cloud, own
-        //  then ghosts; the owners add what they receive in rank order,
-        //  so every run sums in the same order
+        //  its owner's. values holds nBlocks blocks of one value per
+        //  particle of the cloud, own then ghosts (one message per
+        //  process for all blocks); the owners add what they receive in
+        //  rank order, so every run sums in the same order
         template<class Type>
-        void addToOwners(UList<Type>& values) const;
+        void addToOwners(UList<Type>& values, const label nBlocks = 1)
+            const;
 
         // Restart state: which ghosts go where (the own particles are the
         // particle state's), so that a restart rebuilds the same ghosts in
