@@ -14,8 +14,9 @@
 #   serially, end as the serial run does, to the same bounds;
 # - the VTK output is a piece per process with a .pvtp summary that VTK's
 #   reader opens as all particles, each once;
-# - a serial run refuses a processor's split state, and a coupled case
-#   refuses decomposition split, each naming what to do.
+# - a serial run refuses a processor's split state, naming what to do, and
+#   an unknown decomposition is refused, naming the allowed ones (a coupled
+#   case with the particles split: test lbmDemSplit).
 #------------------------------------------------------------------------------
 . "$LBMDEMFOAM_PROJECT_DIR/tests/cases/caseFunctions"
 
@@ -116,7 +117,8 @@ setEntry j/system/controlDict startFrom latestTime
 runCase j || fail "serial run from the joined state failed: $(tail -5 j/log.lbmDemFoam)"
 compareToSerial j $mid
 
-# Refusals: a processor's split state in a serial run; split with a coupling
+# Refusals: a processor's split state in a serial run; an unknown
+# decomposition (in a coupled case too, and in a serial run)
 rm -rf s; mkdir s; cp -r base/system base/constant s/; cp -r p211/processor0/$mid s/
 setEntry s/system/controlDict startFrom latestTime
 runCase s && fail "a serial run accepted one processor's split particle state"
@@ -124,8 +126,8 @@ checkGrep s/log.lbmDemFoam "part of a run that split the particles" "a serial ru
 checkGrep s/log.lbmDemFoam "decomposeState -reconstruct" "the refusal names the utility"
 
 smallShearCell cpl packed
-setEntry cpl/constant/particlesProperties decomposition split
-decompose cpl "(1 1 2)"
-runParallel cpl 2 && fail "a coupled case accepted decomposition split"
-checkGrep cpl/log.lbmDemFoam "decomposition split with a coupling" "a coupled case refuses decomposition split"
+addEntry cpl/constant/particlesProperties decomposition splitted
+runCase cpl && fail "a coupled case accepted decomposition splitted"
+checkGrep cpl/log.lbmDemFoam "Unknown decomposition 'splitted'. Allowed: split" "an unknown decomposition is refused, naming the allowed"
+checkGrep cpl/log.lbmDemFoam "particlesProperties" "the refusal names the file"
 exit 0
