@@ -12,6 +12,7 @@
 # step; the hydrodynamic force and the momentum balance (function objects
 # summed over the processes) < 1e-8 of their largest. The same with
 # lubrication on 2 processes.
+# -postProcess of a split run gives the serial -postProcess to round-off.
 # A split coupled run restarts from its processor directories bitwise; its
 # state joins into a serial one and a serial one splits (decomposeState).
 # The watchdog stops a split run with every process's last good state,
@@ -129,6 +130,25 @@ runParallel sd 2 || fail "the decomposed serial state did not continue split: $(
 read dx dv < <(trackDiff ser/postProcessing/track/0/track.dat sd/postProcessing/track/$mid/track.dat $nP $D)
 checkLess "$dx" 1e-10 "serial state continued split: particle positions"
 checkLess "$dv" 1e-9 "serial state continued split: particle velocities"
+
+# -postProcess on the split run's last time against the serial run's
+# -postProcess: the function objects' rows agree to round-off
+caseFrom s211 pp $final
+caseFrom ser ps
+cp -r ser/$final ps/
+OMP_NUM_THREADS=1 mpirun -np 2 --oversubscribe lbmDemFoam -case pp -parallel -postProcess -latestTime > pp/log.postProcess 2>&1 \
+    || fail "split -postProcess failed: $(tail -5 pp/log.postProcess)"
+lbmDemFoam -case ps -postProcess -latestTime > ps/log.postProcess 2>&1 \
+    || fail "serial -postProcess failed: $(tail -5 ps/log.postProcess)"
+for f in stress momentum coordination
+do
+    a=ps/postProcessing/$f/$final/$f.dat
+    b=pp/postProcessing/$f/$final/$f.dat
+    [ -f "$b" ] || fail "split -postProcess wrote no $f.dat"
+    ncol=$(grep -v '^#' $a | head -1 | wc -w)
+    d=$(relDiff $a $b $(seq 2 $ncol))
+    checkLess "$d" 1e-8 "-postProcess of the split run: $f"
+done
 
 # The watchdog with split particles (lbmDemWatchdog's case on 2
 # processes): the lagged dense shear cell is stopped, every process writes

@@ -6,6 +6,8 @@
 #include "slavedFluidInertia.H"
 #include "binaryState.H"
 #include "Map.H"
+#include "ListOps.H"
+#include "SubList.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -87,21 +89,10 @@ Foam::vector Foam::coupling::slavedFluidInertia::outstanding
     // (summed in id order, as a whole cloud's: the same bits whatever the
     // DEM's order)
     const vectorField& Pc = carried(c, P);
-    vectorField byId(nOwn, Zero);
-    Map<label> index(2*nOwn);
-    for (label i = 0; i < nOwn; ++i)
-    {
-        index.insert(c.id[i], i);
-    }
-    label k = 0;
-    for (const label id : index.sortedToc())
-    {
-        byId[k++] = Pc[index[id]];
-    }
     vector sum(Zero);
-    for (const vector& p : byId)
+    for (const label i : sortedOrder(SubList<label>(c.id, nOwn)))
     {
-        sum += p;
+        sum += Pc[i];
     }
     return sum;
 }
