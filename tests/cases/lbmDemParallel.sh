@@ -1,11 +1,11 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
 # The coupled shear cell at phi = 0.3 (4 D_p box, 6 cells per D_p) after
-# 1000 lattice steps with mpirun -np 2 (1 1 2) and 4 (2 2 1,
+# 1000 lattice steps with mpirun -np 2 (1 1 2) and 4 (1 1 4 and 2 2 1,
 # oversubscribed), against the serial run (np 1: OpenFOAM refuses
 # -parallel on one process). Every process steps all the particles and
 # sums the hydrodynamic forces of its own block.
-# - Split across the gap (1 1 2), the sums are taken in the serial sum's
+# - Split across the gap (1 1 2, 1 1 4), the sums are taken in the serial sum's
 #   order: particles, fluid and contact stresses are bitwise those of the
 #   serial run; the fluid's plate stress to 1e-14 (the serial run's wall
 #   sums are reductions over its threads).
@@ -34,7 +34,7 @@ ids="($(seq -s ' ' 0 $((nP - 1))))"
 setEntry base/system/controlDict functions/track \
     "{ type particleTrack; libs (demFunctionObjects); ids $ids; writeControl writeTime; writePrecision 17; log false; }"
 
-for c in ser p112 p221
+for c in ser p112 p114 p221
 do
     rm -rf $c; mkdir $c; cp -r base/system base/constant base/0 $c/
 done
@@ -45,15 +45,16 @@ note "serial: $nP particles, written times ${times[*]}"
 grep -q "^ *$nP spheres" ser/log.lbmDemFoam || fail "expected $nP spheres in the serial log"
 
 decompose p112 "(1 1 2)"
+decompose p114 "(1 1 4)"
 decompose p221 "(2 2 1)"
-for c in p112 p221
+for c in p112 p114 p221
 do
     np=$(echo ${c#p} | sed 's/./& /g' | awk '{ print $1*$2*$3 }')
     runParallel $c $np || fail "$c: parallel run failed: $(tail -5 $c/log.lbmDemFoam)"
     checkGrep $c/log.lbmDemFoam "every process holds and steps all particles" "$c: the log says the particles are not decomposed"
 done
 
-for c in p112 p221
+for c in p112 p114 p221
 do
     # Particles: positions and velocities of every particle at the end
     a=ser/postProcessing/track/0/track.dat
@@ -78,7 +79,7 @@ do
     tc=$(relDiff $sa $sb 3 7 11 15)
     note "$c: particles |dx|/D $dx, |dv|/max|v| $dv; fluid |dU|/max|U| $dU; plate stress fluid $tf, contact $tc"
 
-    if [ $c = p112 ]
+    if [ $c != p221 ]
     then
         for v in "$dx:particle positions" "$dv:particle velocities" "$dU:fluid velocity" "$tc:plate stress, contact part"
         do
