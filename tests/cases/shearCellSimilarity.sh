@@ -121,6 +121,20 @@ checkGrep base/log.softCollisions "soft contacts for the rate" "phi 0.59 at sqrt
 checkGrep base/log.softCollisions "with friction and soft contacts: kappa 1709[0-9.]* is below 35000" "phi 0.59 at kappa 1.7e4 warned of"
 grep -q "with friction and soft contacts: kappa" base/log.inertialJammed165 \
     && fail "phi 0.59 at kappa $(sed -n 's/^ *kappa *\([0-9.e+]*\).*/\1/p' base/constant/shearCellValues) warned of as soft"
+grep -q "with friction and kappa" base/log.inertialJammed165 && fail "phi 0.59 at kappa 4.1e4 warned of as at the edge"
+# and at phi 0.60 with kappa in [3.5e4, 1.5e5) (measured: 1 of 3 stopped
+# at 6.8e4), with the kn of kappa 2.1e5: the study's kn at 165 1/s
+# (kappa 4.1e4) is warned of, at 30 1/s (2.3e5) not
+setEntry $d contact/kn 1000
+setEntry $d phi 0.6
+setEntry $d gammaDot 165
+(cd base && shearCellSetup > log.edge165 2>&1) || fail "phi 0.60 at 165 1/s was refused: $(tail -5 base/log.edge165)"
+checkGrep base/log.edge165 "phi 0.6 with friction and kappa 4[0-9.]*: measured at phi 0.60" "phi 0.60 at kappa 4.1e4 warned of"
+checkGrep base/log.edge165 "A setting that works: contact/kn 5[0-9][0-9][0-9]" "the warning gives the kn of kappa 2.1e5"
+setEntry $d gammaDot 30
+(cd base && shearCellSetup > log.edge30 2>&1) || fail "phi 0.60 at 30 1/s was refused: $(tail -5 base/log.edge30)"
+grep -q "with friction and kappa" base/log.edge30 && fail "phi 0.60 at kappa 2.3e5 warned of"
+note "ok: phi 0.60 at kappa 2.3e5 not warned of"
 
 echo "PASS"
 #------------------------------------------------------------------------------

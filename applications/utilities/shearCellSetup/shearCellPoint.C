@@ -432,6 +432,22 @@ void Foam::shearCellPoint::checkStability(const dictionary& dict) const
             << " (doc/stability.md). Stiffer contacts (contact/kn) keep the"
             << " collisions' overlaps smaller" << endl;
     }
+    if
+    (
+        phi >= edgePhi && kappa >= softKappaMin && kappa < softKappa
+    )
+    {
+        WarningInFunction
+            << "phi " << phi << " with friction and kappa " << kappa
+            << ": measured at phi 0.60 in an 8 D_p box to strain 4 (tau"
+            << " 0.55), kappa 6.8e4 ran in 2 of 3 points and was stopped"
+            << " in the third by an overlap of 0.2 D at strain 3.3"
+            << " (eta_r/kappa 0.015 where it ran, the largest overlaps"
+            << " 0.16-0.20 D); kappa " << edgeKappa << " ran in 3 of 3"
+            << " (doc/stability.md). A setting that works: contact/kn "
+            << knRef*edgeKappa/kappa << " (kappa " << edgeKappa << ")"
+            << endl;
+    }
     if (phi >= inertialJammedPhi && kappa < softKappaMin)
     {
         WarningInFunction

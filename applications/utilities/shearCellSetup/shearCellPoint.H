@@ -158,6 +158,15 @@ public:
         static constexpr scalar softKappa = 1.5e5;
         static constexpr scalar softTauMax = 0.55;
 
+        //- Frictional from edgePhi with kappa in [softKappaMin, softKappa)
+        //  a warning too: at phi 0.60 in the 8 D_p box to strain 4 (the
+        //  groups' design, tau 0.55), kappa 6.8e4 ran in 2 of 3 points
+        //  and was stopped by an overlap of 0.2 D at strain 3.3 in the
+        //  third (eta_r/kappa 0.015 where it ran); kappa 2.1e5 ran in 3
+        //  of 3. At phi 0.59 kappa 6.8e4 ran in 3 of 3
+        static constexpr scalar edgePhi = 0.595;
+        static constexpr scalar edgeKappa = 2.1e5;
+
         //- Frictional from inertialJammedPhi, Re_sim above
         //  maxJammedReynolds is refused: measured at D_p 8.931 mm in 2.06
         //  Pa s (6 D_p box, plates that grip, k_n 0.25-4 times the

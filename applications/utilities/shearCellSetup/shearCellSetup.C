@@ -95,7 +95,9 @@ Usage
     above 0.015 is warned of (3 of 4 stopped at 0.0162, by an overlap of
     0.2 D), and so is a stiffness number kappa below 3.5e4 (at kappa 6.5e3
     phi 0.59-0.60 was stopped by an overlap of 0.2 D in an 8 D_p box, 2 of
-    2; from 6.8e4 all 6 ran).
+    2), and from phi 0.595 a kappa in [3.5e4, 1.5e5) (at phi 0.60 kappa
+    6.8e4 ran in 2 of 3 points in an 8 D_p box, one stopped by an overlap
+    of 0.2 D at strain 3.3; 2.1e5 ran in 3 of 3).
 
 \*---------------------------------------------------------------------------*/
 
