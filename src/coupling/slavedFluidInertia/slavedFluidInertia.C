@@ -8,6 +8,7 @@
 #include "Map.H"
 #include "ListOps.H"
 #include "SubList.H"
+#include <vector>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -191,6 +192,12 @@ void Foam::coupling::slavedFluidInertia::join
     {
         Istream& is = const_cast<Istream&>(parts[r]);
         const label m = binaryState::readEntry<label>(is, "nParticles");
+        if (m < 0 || m > labelMax/2 - n)
+        {
+            FatalIOErrorInFunction(is)
+                << "nParticles " << m << ": expected a count of particles"
+                << exit(FatalIOError);
+        }
         ids[r].setSize(m);
         P[r].setSize(m);
         L[r].setSize(m);
@@ -200,7 +207,7 @@ void Foam::coupling::slavedFluidInertia::join
         n += m;
     }
     vectorField Pall(n, Zero), Lall(n, Zero);
-    boolList seen(n, false);
+    std::vector<bool> seen(n, false);
     forAll(parts, r)
     {
         forAll(ids[r], k)
