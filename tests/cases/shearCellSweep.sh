@@ -186,6 +186,39 @@ echo "$status" | grep -q "$p: 50% after 0 min" \
     || fail "a restarted point's progress should be 50 % (half its end time), not its run's 7 %: $status"
 note "ok: -status: 1 running at $expectPc % (and at 50 % for a restart's step logged as 7 %), 2 waiting"
 
+# Rows of another sweep's table imported into a new sweep directory: the
+# finished points are taken with their rows and not run, a row whose axes
+# differ from its point's is not taken (that point runs), the refused and
+# other groups' rows are counted; a table of other columns is refused
+sed -e 's/^directory .*/directory "..\/sweep4";/' base/system/sweepDict > base/system/sweepDict4
+awk '$1 == "tiny" && $2 == "phi0.2_gd1056" { $3 = 0.25 } 1' $t > other.dat
+shearCellSweep -case base -dict base/system/sweepDict4 -group tiny -import other.dat > log.import 2>&1 \
+    || fail "the sweep with -import failed: $(tail -3 log.import)"
+grep -q "^Imported 3 finished points from $PWD/other.dat (0 done here already, 0 rows not finished there, 1 with other axes, 2 of points not in this sweep)" log.import \
+    || fail "the import's count: $(grep -i import log.import)"
+grep -q "tiny/phi0.2_gd1056 not taken: its row has phi gammaDot Dmax mu muP seed = 0.25 1056 " log.import \
+    || fail "the row with other axes was not reported: $(grep -i 'not taken' log.import)"
+for p in phi0.1_gd528 phi0.1_gd1056 phi0.2_gd528
+do
+    [ -f sweep4/tiny/$p/imported ] && [ ! -f sweep4/tiny/$p/log.lbmDemFoam ] \
+        || fail "sweep4/tiny/$p should be imported, not run"
+    [ "$(grep "^tiny $p " sweep4/results.tiny.dat)" = "$(grep "^tiny $p " $t)" ] \
+        || fail "the imported row of $p differs from the table's: $(grep "^tiny $p " sweep4/results.tiny.dat)"
+done
+[ -f sweep4/tiny/phi0.2_gd1056/log.lbmDemFoam ] && [ ! -f sweep4/tiny/phi0.2_gd1056/imported ] \
+    || fail "the point whose row had other axes should have run"
+[ "$(grep '^tiny phi0.2_gd1056 ' sweep4/results.tiny.dat | cut -d' ' -f1-25)" = "$(grep '^tiny phi0.2_gd1056 ' $t | cut -d' ' -f1-25)" ] \
+    || fail "the point run again does not give the first sweep's row: $(grep '^tiny phi0.2_gd1056 ' sweep4/results.tiny.dat)"
+shearCellSweep -case base -dict base/system/sweepDict4 -group tiny -collect -window 0 0.25 > log.importWindow 2>&1 \
+    || fail "-collect -window of the imported sweep failed: $(tail -3 log.importWindow)"
+[ "$(grep -c ' imported_no_series$' sweep4/results.tiny.window0-0.25.dat)" -eq 3 ] \
+    || fail "the 3 imported points should be imported_no_series in a window: $(awk '{ print $2, $NF }' sweep4/results.tiny.window0-0.25.dat | tr '\n' ' ')"
+awk '!/^#/ { sub(/ [^ ]*$/, "") } 1' $t > short.dat
+msg=$(shearCellSweep -case base -dict base/system/sweepDict4 -import short.dat -collect 2>&1) \
+    && fail "a table of other columns was imported"
+echo "$msg" | grep -q "a row of 26 columns, not the 27 of the table" || fail "the message for a table of other columns: $msg"
+note "ok: -import took 3 finished rows (not run, rows unchanged), refused 1 with other axes (run again: the same row), counted 2 of other groups; a table of 26 columns refused"
+
 # More packings of some points of a group, in its directory; two groups
 # that make the same point, or a group part of none, are refused
 sed -e 's/^directory .*/directory "..\/sweep3";/' -e '/^    bad /d' -e '/^    slow /d' \
