@@ -219,6 +219,41 @@ msg=$(shearCellSweep -case base -dict base/system/sweepDict4 -import short.dat -
 echo "$msg" | grep -q "a row of 26 columns, not the 27 of the table" || fail "the message for a table of other columns: $msg"
 note "ok: -import took 3 finished rows (not run, rows unchanged), refused 1 with other axes (run again: the same row), counted 2 of other groups; a table of 26 columns refused"
 
+# The same point in two groups runs once: 'again' repeats a tiny point
+# (done in the first sweep: its row is taken at once), 'twice' repeats
+# another in a new directory (run once, its twin takes the row after the
+# run), 'longer' differs from it in a group entry (endStrain) and runs
+sed -e 's/^directory .*/directory "..\/sweep";/' -e '/^    bad /d' -e '/^    slow /d' \
+    -e 's/^    tiny .*$/&\n    again   { phi 0.1; gammaDot 1056; }/' base/system/sweepDict > base/system/sweepDict5
+shearCellSweep -case base -dict base/system/sweepDict5 -group again > log.again 2>&1 \
+    || fail "the sweep of a done point's twin failed: $(tail -3 log.again)"
+grep -q "^1 points are the same point as another" log.again || fail "the twin was not reported: $(head -3 log.again)"
+[ "$(cat sweep/again/phi0.1_gd1056/sameAs 2>/dev/null)" = tiny/phi0.1_gd1056 ] && [ ! -f sweep/again/phi0.1_gd1056/log.lbmDemFoam ] \
+    || fail "again/phi0.1_gd1056 should take tiny/phi0.1_gd1056's row, not run"
+[ "$(grep '^again ' sweep/results.again.dat | cut -d' ' -f3-)" = "$(grep '^tiny phi0.1_gd1056 ' $t | cut -d' ' -f3-)" ] \
+    || fail "the twin's row is not its point's: $(grep '^again ' sweep/results.again.dat)"
+sed -e 's/^directory .*/directory "..\/sweep7";/' base/system/sweepDict5 > base/system/sweepDict7
+shearCellSweep -case base -dict base/system/sweepDict7 -group again -import $t > log.importTwin 2>&1 \
+    || fail "the import of a twin's row failed: $(tail -3 log.importTwin)"
+grep -q "^Imported 1 finished points .* 5 of points not in this sweep)" log.importTwin \
+    && grep -q "(the row of tiny/phi0.1_gd1056, the same point)" sweep7/again/phi0.1_gd1056/imported \
+    && [ "$(grep '^again ' sweep7/results.again.dat | cut -d' ' -f3-)" = "$(grep '^tiny phi0.1_gd1056 ' $t | cut -d' ' -f3-)" ] \
+    || fail "again/phi0.1_gd1056 should be imported from the row of tiny/phi0.1_gd1056: $(grep -i import log.importTwin)"
+sed -e 's/^directory .*/directory "..\/sweep5";/' -e '/^    bad /d' -e '/^    slow /d' \
+    -e 's/^    tiny .*$/    first   { phi 0.1; gammaDot 1056; }\n    twice   { phi 0.1; gammaDot 1056; }\n    longer  { phi 0.1; gammaDot 1056; endStrain 0.3; }/' \
+    base/system/sweepDict > base/system/sweepDict6
+shearCellSweep -case base -dict base/system/sweepDict6 > log.twice 2>&1 \
+    || fail "the sweep with a twin failed: $(tail -3 log.twice)"
+grep -q "^Sweep of 2 points" log.twice || fail "2 points should run (first and longer): $(grep '^Sweep' log.twice)"
+[ -f sweep5/first/phi0.1_gd1056/log.lbmDemFoam ] && [ -f sweep5/longer/phi0.1_gd1056/log.lbmDemFoam ] \
+    && [ ! -f sweep5/twice/phi0.1_gd1056/log.lbmDemFoam ] \
+    || fail "first and longer should run, twice not"
+[ "$(grep '^twice ' sweep5/results.dat | cut -d' ' -f3-)" = "$(grep '^first ' sweep5/results.dat | cut -d' ' -f3-)" ] \
+    && [ "$(grep -c ' ok$' sweep5/results.dat)" -eq 3 ] \
+    || fail "twice should have first's row: $(cat sweep5/results.dat)"
+grep '^longer ' sweep5/results.dat | awk '{ exit !($19 > 0.29) }' || fail "longer did not run to its own strain: $(grep '^longer ' sweep5/results.dat)"
+note "ok: a point made by two groups runs once (a done one's twin takes its row at once, a new one's after the run, an imported one's from its row in the table); a group entry that differs makes another point"
+
 # More packings of some points of a group, in its directory; two groups
 # that make the same point, or a group part of none, are refused
 sed -e 's/^directory .*/directory "..\/sweep3";/' -e '/^    bad /d' -e '/^    slow /d' \
