@@ -194,8 +194,11 @@ sed -e 's/^directory .*/directory "..\/sweep4";/' base/system/sweepDict > base/s
 awk '$1 == "tiny" && $2 == "phi0.2_gd1056" { $3 = 0.25 } 1' $t > other.dat
 shearCellSweep -case base -dict base/system/sweepDict4 -group tiny -import other.dat > log.import 2>&1 \
     || fail "the sweep with -import failed: $(tail -3 log.import)"
-grep -q "^Imported 3 finished points from $PWD/other.dat (0 done here already, 0 rows not finished there, 1 with other axes, 2 of points not in this sweep)" log.import \
+grep -q "^Imported 3 finished points from $PWD/other.dat (0 done here already or imported before, 0 rows not finished there, 1 with other axes, 2 of points not in this sweep)" log.import \
     || fail "the import's count: $(grep -i import log.import)"
+shearCellSweep -case base -dict base/system/sweepDict4 -group tiny -import other.dat -collect > log.importAgain 2>&1
+grep -q "^Imported 0 finished points .* (4 done here already or imported before, 0 rows not finished there, 0 with other axes, 2 of points" log.importAgain \
+    || fail "the second import's count: $(grep -i import log.importAgain)"
 grep -q "tiny/phi0.2_gd1056 not taken: its row has phi gammaDot Dmax mu muP seed = 0.25 1056 " log.import \
     || fail "the row with other axes was not reported: $(grep -i 'not taken' log.import)"
 for p in phi0.1_gd528 phi0.1_gd1056 phi0.2_gd528
